@@ -1,0 +1,74 @@
+# jattn default configuration: the experiment of Doniec, Sun & Scassellati (2006).
+# Units: SI (m, rad, s) unless a key says _deg / _px. Robot frame (DESIGN §4): origin at the
+# left camera, X toward the right camera, Y down, Z forward toward the caregiver.
+
+run:
+  name: default
+  seed: 7
+
+world:
+  # Nico babbles, reaches and points with its right arm (Fig. 2 shows a one-armed point).
+  arm: right
+  camera:
+    # Peripheral cameras. The paper calls its cameras low resolution without numbers;
+    # 320x240 is the usual resolution of that era's miniature CCD boards at 10 fps.
+    width_px: 320
+    height_px: 240
+    # Wide-angle peripheral lens (the paper does not give it); 75 deg vertical is ~91 deg
+    # horizontal at 4:3, enough to see the table's front row and the hand while looking down.
+    vfov_deg: 75.0
+    near_m: 0.02   # closer than this is inside Nico's own eyeball and head
+    far_m: 3.0
+  table:
+    # An infant seated at a tray: eyes ~25 cm above the table top, which is then ~14 cm
+    # below the shoulders, about elbow height for a hanging 14.7 cm upper arm (Snyder 1977).
+    top_y_m: 0.25
+    near_edge_z_m: 0.12
+    depth_m: 0.85
+    width_m: 1.0
+    rgb: [0.55, 0.50, 0.45]   # unsaturated, so it never passes for a toy
+  # The six toys of Fig. 2, read as in DESIGN §5: front row z = 0.35 m, middle z = 0.55 m,
+  # back z = 0.75 m; neighbours 250 mm apart (paper IV-B), all at the same Y (on the table).
+  # Each toy is a ball of a distinct saturated hue (>= 15 OpenCV hue units from any other
+  # colour in the scene) so that colour segmentation tells them apart; radius 4 cm is the
+  # size of a small stuffed animal's body.
+  toys:
+    LL: {animal: lion,   x_m: -0.25,  z_m: 0.35, rgb: [1.0, 0.5, 0.0]}
+    M:  {animal: pig,    x_m: 0.0,    z_m: 0.35, rgb: [1.0, 0.0, 0.6]}
+    RR: {animal: genie,  x_m: 0.25,   z_m: 0.35, rgb: [0.1, 0.3, 1.0]}
+    L:  {animal: cow,    x_m: -0.125, z_m: 0.55, rgb: [0.2, 0.8, 0.2]}
+    R:  {animal: dog,    x_m: 0.125,  z_m: 0.55, rgb: [0.85, 0.1, 0.1]}
+    B:  {animal: rabbit, x_m: 0.0,    z_m: 0.75, rgb: [0.0, 0.8, 0.8]}
+  hand_marker:
+    # A fist in a coloured mitten: radius ~ half the 4.5-5 cm hand breadth of 1-year-olds.
+    radius_m: 0.025
+    right_rgb: [1.0, 1.0, 0.0]
+    left_rgb: [0.55, 0.0, 1.0]
+
+babble:
+  samples: 120                 # the paper's babbling budget (III-A, V)
+  max_attempts_per_sample: 50  # hand-unseen or colliding configurations redrawn at most this often
+  gaze:
+    # Nico watches the space in front of its right shoulder while it babbles (yaw to the
+    # right, looking down); of the poses below that do not collide, ~40% keep the whole
+    # mitten in both eyes' view from here (measured over 150 poses).
+    neck_yaw_deg: -25.0
+    neck_pitch_deg: 10.0
+    eye_pitch_deg: 10.0
+  # Babbling ranges (deg), inside the joint limits: infants' spontaneous arm movements stay
+  # mostly in front of the body (von Hofsten 1991); beyond ~95 deg flexion or ~110 deg elbow
+  # flexion the hand leaves the eyes' view (above the head, or against the face).
+  joint_ranges:
+    shoulder_flexion_deg: [0.0, 95.0]
+    shoulder_abduction_deg: [-20.0, 50.0]
+    humeral_rotation_deg: [-40.0, 60.0]
+    elbow_flexion_deg: [0.0, 110.0]
+    wrist_flexion_deg: [-60.0, 60.0]
+    wrist_deviation_deg: [-20.0, 25.0]
+
+render:
+  # An observer standing at Nico's right, above the table, looking at the toys.
+  observer_eye_m: [0.55, -0.35, 0.25]
+  observer_target_m: [0.0, 0.2, 0.35]
+  width_px: 640
+  height_px: 480

@@ -1,0 +1,5 @@
+import sys
+
+from jattn.cli import main
+
+sys.exit(main())

@@ -1,0 +1,113 @@
+"""The ``jattn`` command line: one thin command per pipeline stage (DESIGN §9).
+
+Commands parse their options, load the config, call the stage and write its
+outputs. Heavy modules (pybullet, cv2, matplotlib) are imported inside the
+commands so that ``jattn --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import sys
+import traceback
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from jattn.errors import InputError
+
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    help="Learning joint attention by pointing (Doniec, Sun & Scassellati 2006) in PyBullet.",
+)
+
+ConfigOpt = Annotated[Path, typer.Option("--config", help="Config file.")]
+RunOpt = Annotated[Optional[str], typer.Option("--run", help="Run folder under runs/ "
+                                                "[default: run.name from the config].")]
+SetOpt = Annotated[Optional[list[str]], typer.Option(
+    "--set", help="Override a config value: dotted.key=value (repeatable).")]
+SeedOpt = Annotated[Optional[int], typer.Option("--seed", min=0, help="Seed [default: run.seed].")]
+VerboseOpt = Annotated[bool, typer.Option("--verbose", help="Tracebacks on errors.")]
+QuietOpt = Annotated[bool, typer.Option("--quiet", help="No progress or summary output.")]
+DEFAULT_CONFIG = Path("configs/default.yaml")
+RUNS = Path("runs")
+
+
+def _load(config: Path, overrides: list[str] | None, seed: int | None, run: str | None):
+    from jattn.config import load_config
+
+    return load_config(config, overrides=overrides, seed=seed, run=run)
+
+
+def _summary(quiet: bool, path: Path, metrics: dict) -> None:
+    if quiet:
+        return
+    shown = ", ".join(f"{key}={value:.4g}" if isinstance(value, float) else f"{key}={value}"
+                      for key, value in metrics.items() if not isinstance(value, dict))
+    typer.echo(f"wrote {path}: {shown}")
+
+
+@app.command()
+def babble(
+    samples: Annotated[Optional[int], typer.Option(
+        "--samples", min=1, help="Babbling samples [default: babble.samples].")] = None,
+    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
+    seed: SeedOpt = None, verbose: VerboseOpt = False, quiet: QuietOpt = False,
+) -> None:
+    """Motor babbling: random arm poses, the hand located by stereo vision."""
+    overrides = list(set_ or []) + ([f"babble.samples={samples}"] if samples is not None else [])
+    cfg = _load(config, overrides, seed, run)
+    from jattn.artifacts import write_artifact
+    from jattn.progress import progress_bar
+    from jattn.stages import babble as stage
+
+    arrays, metrics = stage.run(cfg, progress_bar("babble", quiet))
+    path = write_artifact(RUNS / cfg.run.name, "babble", arrays, schema=stage.SCHEMA,
+                          seed=cfg.run.seed, config=cfg.section(*stage.SECTIONS), metrics=metrics)
+    _summary(quiet, path, metrics)
+
+
+@app.command()
+def render(
+    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
+    seed: SeedOpt = None, verbose: VerboseOpt = False, quiet: QuietOpt = False,
+) -> None:
+    """PNGs of the scene: an observer's view, each of Nico's eyes, and Nico's preview."""
+    cfg = _load(config, set_, seed, run)
+    from jattn.stages import render as stage
+
+    paths = stage.run(cfg, RUNS / cfg.run.name / "figures")
+    if not quiet:
+        for path in paths:
+            typer.echo(f"wrote {path}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point: runs the app and turns bad input into one ``error:`` line and exit 2."""
+    args = sys.argv[1:] if argv is None else argv
+    verbose = "--verbose" in args
+    from typer.exceptions import TyperException
+
+    command = typer.main.get_command(app)
+    try:
+        command.main(args, prog_name="jattn", standalone_mode=False)
+    except TyperException as exc:
+        code = getattr(exc, "exit_code", 2)
+        message = exc.format_message() if hasattr(exc, "format_message") else str(exc)
+        if code:
+            typer.echo(f"error: {message.strip().splitlines()[0]} (see jattn --help)", err=True)
+        return int(code)
+    except InputError as exc:
+        if verbose:
+            traceback.print_exc()
+        typer.echo(f"error: {exc}", err=True)
+        return 2
+    except KeyboardInterrupt:
+        typer.echo("error: interrupted; nothing was written for the unfinished stage", err=True)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,273 @@
+"""Typed configuration: YAML files -> frozen dataclasses, validated with key paths.
+
+A config file has one section per concern (``run``, ``world``, ``babble``…).
+Loading refuses unknown keys, wrong types and out-of-range values with an
+``InputError`` naming the file and the dotted key. ``--set a.b=value``
+overrides are applied to the raw mapping before validation, so they are
+checked exactly like file values.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+
+from jattn.errors import InputError
+
+
+def _range(*, ge: float | None = None, gt: float | None = None, le: float | None = None,
+           lt: float | None = None, length: int | None = None, **kwargs: Any) -> Any:
+    """A dataclass field with bounds (checked on load) for numbers or each item of a list."""
+    bounds = {"ge": ge, "gt": gt, "le": le, "lt": lt, "length": length}
+    return field(metadata={k: v for k, v in bounds.items() if v is not None}, **kwargs)
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    name: str = "default"
+    seed: int = _range(ge=0, default=7)
+
+
+@dataclass(frozen=True)
+class CameraConfig:
+    """Nico's peripheral eye cameras (both eyes identical)."""
+
+    width_px: int = _range(ge=32, le=1280, default=320)
+    height_px: int = _range(ge=24, le=960, default=240)
+    vfov_deg: float = _range(gt=10, lt=150, default=75.0)
+    near_m: float = _range(gt=0, default=0.02)
+    far_m: float = _range(gt=0, default=3.0)
+
+
+@dataclass(frozen=True)
+class ToyConfig:
+    """One toy on the table: a coloured sphere resting on the table top."""
+
+    animal: str
+    x_m: float
+    z_m: float
+    rgb: tuple[float, ...] = _range(ge=0, le=1, length=3)
+    radius_m: float = _range(gt=0.005, lt=0.2, default=0.04)
+
+
+@dataclass(frozen=True)
+class TableConfig:
+    """Table top parallel to the robot X-Z plane (Y = top_y_m, Y points down)."""
+
+    top_y_m: float = _range(gt=0, default=0.25)
+    near_edge_z_m: float = _range(ge=0, default=0.12)
+    depth_m: float = _range(gt=0, default=0.85)
+    width_m: float = _range(gt=0, default=1.0)
+    rgb: tuple[float, ...] = _range(ge=0, le=1, length=3, default=(0.55, 0.5, 0.45))
+
+
+@dataclass(frozen=True)
+class HandMarkerConfig:
+    """Each hand is a fist in a coloured mitten (a ball) that Nico's vision tracks."""
+
+    radius_m: float = _range(gt=0.005, lt=0.05, default=0.025)
+    right_rgb: tuple[float, ...] = _range(ge=0, le=1, length=3, default=(1.0, 1.0, 0.0))
+    left_rgb: tuple[float, ...] = _range(ge=0, le=1, length=3, default=(0.55, 0.0, 1.0))
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    arm: Literal["left", "right"] = "right"
+    camera: CameraConfig = field(default_factory=CameraConfig)
+    table: TableConfig = field(default_factory=TableConfig)
+    toys: dict[str, ToyConfig] = field(default_factory=dict)
+    hand_marker: HandMarkerConfig = field(default_factory=HandMarkerConfig)
+
+
+@dataclass(frozen=True)
+class GazeConfig:
+    """A head/eye pose in degrees (Nico's 7 head joints; unnamed joints stay at 0)."""
+
+    neck_yaw_deg: float = 0.0
+    neck_pitch_deg: float = 0.0
+    neck_roll_deg: float = 0.0
+    head_pitch_deg: float = 0.0
+    eye_pitch_deg: float = 0.0
+    left_eye_yaw_deg: float = 0.0
+    right_eye_yaw_deg: float = 0.0
+
+
+@dataclass(frozen=True)
+class BabbleRangesConfig:
+    """Per-joint [low, high] babbling range in degrees, inside the joint limits."""
+
+    shoulder_flexion_deg: tuple[float, ...] = _range(length=2, default=(0.0, 95.0))
+    shoulder_abduction_deg: tuple[float, ...] = _range(length=2, default=(-20.0, 50.0))
+    humeral_rotation_deg: tuple[float, ...] = _range(length=2, default=(-40.0, 60.0))
+    elbow_flexion_deg: tuple[float, ...] = _range(length=2, default=(0.0, 110.0))
+    wrist_flexion_deg: tuple[float, ...] = _range(length=2, default=(-60.0, 60.0))
+    wrist_deviation_deg: tuple[float, ...] = _range(length=2, default=(-20.0, 25.0))
+
+
+@dataclass(frozen=True)
+class BabbleConfig:
+    samples: int = _range(ge=1, le=100_000, default=120)
+    max_attempts_per_sample: int = _range(ge=1, le=10_000, default=50)
+    gaze: GazeConfig = field(default_factory=GazeConfig)
+    joint_ranges: BabbleRangesConfig = field(default_factory=BabbleRangesConfig)
+
+
+@dataclass(frozen=True)
+class RenderConfig:
+    """Observer camera for scene renders (a viewpoint beside the table)."""
+
+    observer_eye_m: tuple[float, ...] = _range(length=3, default=(0.55, -0.35, 0.25))
+    observer_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.2, 0.35))
+    width_px: int = _range(ge=32, le=2048, default=640)
+    height_px: int = _range(ge=24, le=2048, default=480)
+
+
+@dataclass(frozen=True)
+class Config:
+    run: RunConfig = field(default_factory=RunConfig)
+    world: WorldConfig = field(default_factory=WorldConfig)
+    babble: BabbleConfig = field(default_factory=BabbleConfig)
+    render: RenderConfig = field(default_factory=RenderConfig)
+
+    def section(self, *names: str) -> dict[str, Any]:
+        """The named sections as plain mappings (what an artifact records)."""
+        return {name: dataclasses.asdict(getattr(self, name)) for name in names}
+
+
+def load_config(path: Path, overrides: list[str] | None = None,
+                seed: int | None = None, run: str | None = None) -> Config:
+    """Read, override and validate a config file.
+
+    Args:
+        path: the YAML file.
+        overrides: ``dotted.key=value`` strings; values are parsed as YAML scalars.
+        seed: replaces ``run.seed`` when given.
+        run: replaces ``run.name`` when given.
+
+    Raises:
+        InputError: unreadable file, malformed YAML, bad override, unknown key,
+            wrong type or out-of-range value.
+    """
+    if not path.is_file():
+        raise InputError(f"config file {path} not found; pass --config FILE with an existing file")
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        raise InputError(f"{path}: malformed YAML{where}; fix the file") from exc
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{path}: not a UTF-8 text file; pass a YAML config") from exc
+    raw = {} if raw is None else raw
+    if not isinstance(raw, dict):
+        raise InputError(f"{path}: the top level must be a mapping of sections")
+    for item in overrides or []:
+        _apply_override(raw, item)
+    if seed is not None:
+        raw.setdefault("run", {})["seed"] = seed
+    if run is not None:
+        raw.setdefault("run", {})["name"] = run
+    return _build(Config, raw, "", path)
+
+
+def _apply_override(raw: dict[str, Any], item: str) -> None:
+    key, sep, text = item.partition("=")
+    if not sep or not key.strip():
+        raise InputError(f"--set {item!r}: expected dotted.key=value")
+    try:
+        value = yaml.safe_load(text) if text.strip() else None
+    except yaml.YAMLError as exc:
+        raise InputError(f"--set {item!r}: the value is not valid YAML") from exc
+    node = raw
+    parts = key.strip().split(".")
+    for part in parts[:-1]:
+        child = node.setdefault(part, {})
+        if not isinstance(child, dict):
+            raise InputError(f"--set {item!r}: {part} is not a section")
+        node = child
+    node[parts[-1]] = value
+
+
+def _build(cls: type, data: Any, where: str, path: Path) -> Any:
+    """Recursively build dataclass ``cls`` from ``data``, checking keys, types and ranges."""
+    label = where or "the top level"
+    if not isinstance(data, dict):
+        raise InputError(f"{path}: {label} must be a mapping, got {_kind(data)}")
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    unknown = sorted(set(data) - set(fields))
+    if unknown:
+        raise InputError(
+            f"{path}: unknown key {_join(where, str(unknown[0]))} (known: {', '.join(sorted(fields))})"
+        )
+    values = {}
+    for name, spec in fields.items():
+        key = _join(where, name)
+        if name not in data:
+            if spec.default is dataclasses.MISSING and spec.default_factory is dataclasses.MISSING:
+                raise InputError(f"{path}: missing key {key}")
+            continue
+        values[name] = _coerce(hints[name], data[name], key, path, spec.metadata)
+    return cls(**values)
+
+
+def _coerce(hint: Any, value: Any, key: str, path: Path, bounds: Any) -> Any:
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if dataclasses.is_dataclass(hint):
+        return _build(hint, value, key, path)
+    if origin is Literal:
+        if value not in args:
+            choices = ", ".join(map(str, args))
+            raise InputError(f"{path}: {key} must be one of {choices}, got {value!r}")
+        return value
+    if origin is dict:
+        if not isinstance(value, dict):
+            raise InputError(f"{path}: {key} must be a mapping, got {_kind(value)}")
+        return {str(k): _coerce(args[1], v, _join(key, str(k)), path, {}) for k, v in value.items()}
+    if origin is tuple:
+        if not isinstance(value, list):
+            raise InputError(f"{path}: {key} must be a list, got {_kind(value)}")
+        if "length" in bounds and len(value) != bounds["length"]:
+            raise InputError(f"{path}: {key} must have {bounds['length']} items, got {len(value)}")
+        return tuple(_scalar(args[0], item, f"{key}[{i}]", path, bounds) for i, item in enumerate(value))
+    if origin in (typing.Union, types.UnionType):
+        return _scalar(next(a for a in args if a is not type(None)), value, key, path, bounds)
+    return _scalar(hint, value, key, path, bounds)
+
+
+def _scalar(hint: type, value: Any, key: str, path: Path, bounds: Any) -> Any:
+    if hint is bool:
+        ok = isinstance(value, bool)
+    elif hint is int:
+        ok = isinstance(value, int) and not isinstance(value, bool)
+    elif hint is float:
+        ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+        value = float(value) if ok else value
+    elif hint is str:
+        ok = isinstance(value, str)
+    else:  # pragma: no cover - a schema bug, not user input
+        raise TypeError(f"unsupported config type {hint} for {key}")
+    if not ok:
+        raise InputError(f"{path}: {key} must be {hint.__name__}, got {_kind(value)} {value!r}")
+    if hint in (int, float):
+        if value != value:  # NaN
+            raise InputError(f"{path}: {key} must be a number, got NaN")
+        for name, test, word in (("ge", value.__ge__, ">="), ("gt", value.__gt__, ">"),
+                                 ("le", value.__le__, "<="), ("lt", value.__lt__, "<")):
+            if name in bounds and not test(bounds[name]):
+                raise InputError(f"{path}: {key} must be {word} {bounds[name]}, got {value}")
+    return value
+
+
+def _join(where: str, name: str) -> str:
+    return f"{where}.{name}" if where else name
+
+
+def _kind(value: Any) -> str:
+    return {dict: "a mapping", list: "a list", type(None): "nothing"}.get(type(value), type(value).__name__)

@@ -1,0 +1,1 @@
+"""What Nico perceives: colour blobs, stereo triangulation (and later, head pose)."""

@@ -1,0 +1,69 @@
+"""Colour segmentation of Nico's images into one blob per known colour, with sub-pixel centroids.
+
+Toys and hand markers are saturated colours; Nico, the table and the background
+are not. Under the renderer's ambient + diffuse light a surface's hue does not
+change with shading, so a narrow hue window finds each object.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+HUE_TOLERANCE = 5  # OpenCV hue units (0-180); our colours are >= 15 units apart
+MIN_SATURATION = 128  # 0-255: the table (~45) and Nico's body (~5) stay below
+MIN_VALUE = 40  # 0-255: very dark pixels have unreliable hue
+MIN_AREA_PX = 3  # smaller components are noise, not objects
+
+
+@dataclass(frozen=True)
+class Blob:
+    """One connected region of a colour: centroid (u, v) px, area px, whether it touches the border."""
+
+    centroid_uv: np.ndarray
+    area_px: float
+    touches_border: bool
+
+
+def hue_of(rgb: tuple[float, ...]) -> float:
+    """OpenCV hue (0-180) of an RGB colour with components in [0, 1]."""
+    pixel = np.array([[np.clip(np.asarray(rgb) * 255.0, 0, 255)]], dtype=np.uint8)
+    return float(cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0, 0])
+
+
+def to_hsv(image_rgb: np.ndarray) -> np.ndarray:
+    return cv2.cvtColor(image_rgb, cv2.COLOR_RGB2HSV)
+
+
+def colour_mask(hsv: np.ndarray, hue: float) -> np.ndarray:
+    """Binary mask (uint8 0/255) of pixels within the hue window, wrapping around red."""
+    low, high = hue - HUE_TOLERANCE, hue + HUE_TOLERANCE
+    ranges = [(max(low, 0), min(high, 179))]
+    if low < 0:
+        ranges.append((180 + low, 179))
+    if high > 179:
+        ranges.append((0, high - 180))
+    mask = np.zeros(hsv.shape[:2], dtype=np.uint8)
+    for lo, hi in ranges:
+        mask |= cv2.inRange(hsv, (int(np.ceil(lo)), MIN_SATURATION, MIN_VALUE),
+                            (int(np.floor(hi)), 255, 255))
+    return mask
+
+
+def find_blobs(hsv: np.ndarray, hue: float) -> list[Blob]:
+    """All connected regions of one colour, largest first."""
+    mask = colour_mask(hsv, hue)
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
+    height, width = mask.shape
+    blobs = []
+    for label in range(1, count):
+        x, y, w, h, area = stats[label]
+        if area < MIN_AREA_PX:
+            continue
+        moments = cv2.moments((labels[y:y + h, x:x + w] == label).astype(np.uint8), binaryImage=True)
+        centroid = np.array([x + moments["m10"] / moments["m00"], y + moments["m01"] / moments["m00"]])
+        border = x == 0 or y == 0 or x + w == width or y + h == height
+        blobs.append(Blob(centroid_uv=centroid, area_px=float(area), touches_border=bool(border)))
+    return sorted(blobs, key=lambda blob: -blob.area_px)

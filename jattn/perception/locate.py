@@ -1,0 +1,97 @@
+"""Locating a coloured ball of known radius in the robot frame from both eyes' images.
+
+A ball is reported at a position only if each eye sees exactly one whole blob
+of its colour, the two blobs triangulate consistently, and each blob has the
+area a whole ball at that distance would have. Anything else -- out of view,
+cut by the image border, partly occluded, ambiguous -- is "not seen", with a
+reason, never a wrong position.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from jattn.perception.blobs import find_blobs
+from jattn.perception.camera import PinholeCamera
+from jattn.perception.stereo import triangulate
+
+MAX_REPROJECTION_PX = 1.5  # larger means the two blobs are not the same ball
+# Measured/expected silhouette area; outside this the ball is partly hidden or not a ball.
+AREA_RATIO_RANGE = (0.75, 1.3)
+
+# Reasons a ball is not seen, in the order they are tested.
+REASONS = ("out_of_view", "ambiguous", "at_border", "inconsistent", "occluded")
+
+
+@dataclass(frozen=True)
+class Sighting:
+    """Result of looking for one ball: a position (robot frame, m) or the reason it was not seen."""
+
+    position: np.ndarray | None
+    reason: str | None = None
+    reprojection_px: float = float("nan")
+
+    @property
+    def seen(self) -> bool:
+        return self.position is not None
+
+
+def expected_area_px(camera: PinholeCamera, position: np.ndarray, radius_m: float) -> float:
+    """Silhouette area of a ball: pi f^2 rho^2 / cos^3(alpha), rho its angular radius, alpha off-axis."""
+    cam = camera.to_camera(position)[0]
+    distance = float(np.linalg.norm(cam))
+    rho = np.arcsin(min(radius_m / distance, 1.0))
+    cos_alpha = cam[2] / distance
+    f = float(np.sqrt(camera.K[0, 0] * camera.K[1, 1]))
+    return float(np.pi * f**2 * rho**2 / cos_alpha**3)
+
+
+def ball_centre_pixel(camera: PinholeCamera, centroid_uv: np.ndarray,
+                      angular_radius_rad: float) -> np.ndarray:
+    """Pixel where a ball's centre projects, from the centroid of its silhouette.
+
+    A ball's silhouette is an ellipse whose major-axis ends project the rays at
+    alpha +/- rho off-axis, so its centroid lies at f (tan(alpha+rho) + tan(alpha-rho)) / 2,
+    further out than the centre's f tan(alpha). Inverting that (closed form,
+    with k = the centroid's normalised radius):
+    2 alpha = atan(k) + asin(k cos(2 rho) / sqrt(1 + k^2)).
+    """
+    focal, principal = np.diag(camera.K)[:2], camera.K[:2, 2]
+    normalised = (np.asarray(centroid_uv, dtype=float) - principal) / focal
+    k = float(np.hypot(*normalised))
+    if k < 1e-12:
+        return np.asarray(centroid_uv, dtype=float)
+    two_alpha = np.arctan(k) + np.arcsin(k * np.cos(2 * angular_radius_rad) / np.sqrt(1 + k * k))
+    return principal + normalised * (np.tan(two_alpha / 2) / k) * focal
+
+
+def locate_ball(hsv_pair: tuple[np.ndarray, np.ndarray],
+                cameras: tuple[PinholeCamera, PinholeCamera], hue: float,
+                radius_m: float) -> Sighting:
+    """Find one ball of colour ``hue`` and radius ``radius_m`` in a stereo pair (left, right)."""
+    per_eye = [find_blobs(hsv, hue) for hsv in hsv_pair]
+    if any(not blobs for blobs in per_eye):
+        return Sighting(None, "out_of_view")
+    if any(len(blobs) > 1 for blobs in per_eye):
+        return Sighting(None, "ambiguous")
+    left, right = per_eye[0][0], per_eye[1][0]
+    if left.touches_border or right.touches_border:
+        return Sighting(None, "at_border")
+    points, errors = triangulate(cameras[0], cameras[1], left.centroid_uv, right.centroid_uv)
+    if np.all(np.isfinite(errors)):
+        # One refinement: the first estimate's distance gives each eye the ball's angular radius.
+        centres = []
+        for blob, camera in ((left, cameras[0]), (right, cameras[1])):
+            distance = float(np.linalg.norm(points[0] - camera.centre_robot))
+            rho = float(np.arcsin(min(radius_m / distance, 1.0)))
+            centres.append(ball_centre_pixel(camera, blob.centroid_uv, rho))
+        points, errors = triangulate(cameras[0], cameras[1], centres[0], centres[1])
+    if not errors[0] <= MAX_REPROJECTION_PX:
+        return Sighting(None, "inconsistent", float(errors[0]))
+    for blob, camera in ((left, cameras[0]), (right, cameras[1])):
+        ratio = blob.area_px / expected_area_px(camera, points[0], radius_m)
+        if not AREA_RATIO_RANGE[0] <= ratio <= AREA_RATIO_RANGE[1]:
+            return Sighting(None, "occluded", float(errors[0]))
+    return Sighting(points[0], None, float(errors[0]))

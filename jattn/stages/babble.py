@@ -1,0 +1,111 @@
+"""Motor babbling (paper III-A): random arm poses, each hand position seen by stereo vision.
+
+Sampling scheme: each of the six arm joints is drawn independently and
+uniformly from its ``babble.joint_ranges`` interval -- the part of the joint
+limits that keeps the hand in front of the body, where infants' spontaneous
+arm movements happen and where Nico's eyes can see it -- then clipped to the
+limits by ``Scene.set_arm`` (``resetJointState`` ignores limits). A pose whose forearm or
+hand penetrates the table or Nico's own torso or head is redrawn (it could not
+be reached), as is a pose in which the hand is not seen; both are counted.
+The head holds the ``babble.gaze`` pose throughout.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from jattn.config import Config
+from jattn.errors import InputError
+from jattn.perception.blobs import hue_of, to_hsv
+from jattn.perception.locate import REASONS, locate_ball
+from jattn.progress import Progress, no_progress
+from jattn.seeding import generator
+from jattn.world.scene import Scene
+
+SCHEMA = "jattn.babble/1"
+SECTIONS = ("run", "world", "babble")
+
+
+def babble_ranges_rad(settings, specs) -> tuple[np.ndarray, np.ndarray]:
+    """The babbling intervals (rad), checked to be non-empty and inside the joint limits."""
+    lower, upper = [], []
+    for spec in specs:
+        key = spec.name.split("_", 1)[1] + "_deg"
+        low, high = np.radians(getattr(settings.joint_ranges, key))
+        if not (spec.lower_rad - 1e-9 <= low < high <= spec.upper_rad + 1e-9):
+            limits = np.degrees([spec.lower_rad, spec.upper_rad]).round(1).tolist()
+            raise InputError(f"babble.joint_ranges.{key} must be an increasing pair within "
+                             f"the joint limits {limits} deg")
+        lower.append(low)
+        upper.append(high)
+    return np.array(lower), np.array(upper)
+
+
+def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
+    """Babble ``config.babble.samples`` times.
+
+    Returns:
+        arrays: ``joint_angles`` (N, 6) rad; ``hand_position`` (N, 3) m, robot frame, as
+        perceived; ``true_hand_position`` (N, 3) m, scoring only; ``attempts`` (N,) poses
+        drawn per kept sample.
+        metrics: counts, error statistics against the simulator, rates, speed.
+    """
+    settings, world = config.babble, config.world
+    rng = generator(config.run.seed, "babble")
+    marker = world.hand_marker
+    hue = hue_of(marker.right_rgb if world.arm == "right" else marker.left_rgb)
+    angles, perceived, truth, attempts = [], [], [], []
+    unseen = dict.fromkeys(REASONS, 0)
+    collisions = frames = 0
+    start = time.perf_counter()
+    with Scene(world) as scene:
+        scene.set_gaze(settings.gaze)
+        lower, upper = babble_ranges_rad(settings, scene.arm_specs)
+        for index in range(settings.samples):
+            for attempt in range(1, settings.max_attempts_per_sample + 1):
+                pose = scene.set_arm(rng.uniform(lower, upper))
+                if scene.arm_collides():
+                    collisions += 1
+                    continue
+                images, cameras = scene.render_eyes()
+                frames += 1
+                sighting = locate_ball((to_hsv(images[0]), to_hsv(images[1])), cameras, hue,
+                                       marker.radius_m)
+                if not sighting.seen:
+                    unseen[sighting.reason] += 1
+                    continue
+                angles.append(pose)
+                perceived.append(sighting.position)
+                truth.append(scene.true_hand_position())
+                attempts.append(attempt)
+                break
+            else:
+                raise InputError(
+                    f"babble: sample {index + 1} not seen in {settings.max_attempts_per_sample} "
+                    "poses; point babble.gaze at the arm's workspace or raise "
+                    "babble.max_attempts_per_sample")
+            progress(index + 1, settings.samples)
+    elapsed = time.perf_counter() - start
+    perceived_m, truth_m = np.array(perceived), np.array(truth)
+    error_mm = np.linalg.norm(perceived_m - truth_m, axis=1) * 1000
+    unseen_total = sum(unseen.values())
+    metrics = {
+        "samples": settings.samples,
+        "hand_error_mm_median": float(np.median(error_mm)),
+        "hand_error_mm_p95": float(np.percentile(error_mm, 95)),
+        "hand_error_mm_max": float(error_mm.max()),
+        "unseen_rate": unseen_total / frames,
+        "collision_rate": collisions / (collisions + frames),
+        "stereo_frames": frames,
+        "unseen_by_reason": unseen,
+        "samples_per_s": settings.samples / elapsed,
+    }
+    arrays = {
+        "joint_angles": np.array(angles),
+        "hand_position": perceived_m,
+        "true_hand_position": truth_m,
+        "attempts": np.array(attempts, dtype=np.int64),
+    }
+    return arrays, metrics

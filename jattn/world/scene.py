@@ -1,0 +1,221 @@
+"""The PyBullet scene: Nico at a table with six toys, posed kinematically, seen by its eyes.
+
+One ``Scene`` owns one PyBullet client (DIRECT mode: no display, no GPU) for
+the length of a ``with`` block. Positions it returns are in the robot frame
+(m); images are what Nico's peripheral cameras see. Ground-truth accessors are
+named ``true_*``: they exist for scoring, never for learning.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from jattn.config import GazeConfig, WorldConfig
+from jattn.frames import robot_to_world, world_from_robot_matrix, world_to_robot
+from jattn.perception.camera import PinholeCamera
+from jattn.world.bullet import connect_direct
+from jattn.world.nico import model as nico
+
+TABLE_THICKNESS_M = 0.03
+# Light from above, in front and to Nico's left (world frame); no specular term, so a toy's
+# hue is the same over its whole surface and colour segmentation stays simple.
+LIGHT_DIRECTION_WORLD = (0.4, 0.3, 1.0)
+LIGHT = {"lightAmbientCoeff": 0.55, "lightDiffuseCoeff": 0.45, "lightSpecularCoeff": 0.0}
+
+
+@dataclass(frozen=True)
+class EyeView:
+    """What the renderer needs for one eye, and the camera model derived from the same matrices."""
+
+    view_gl: np.ndarray  # 4x4 row-major, world -> GL eye coordinates
+    projection_gl: np.ndarray  # 4x4 row-major
+    camera: PinholeCamera
+
+
+class Scene:
+    """Nico, the table and the toys in one PyBullet DIRECT client.
+
+    Args:
+        world: the ``world`` config section.
+    """
+
+    def __init__(self, world: WorldConfig):
+        self.config = world
+        self._p = None
+        self._client: int | None = None
+
+    def __enter__(self) -> Scene:
+        self._p, self._client = connect_direct()
+        p = self._p
+        marker_rgba = {"right": (*self.config.hand_marker.right_rgb, 1.0),
+                       "left": (*self.config.hand_marker.left_rgb, 1.0)}
+        urdf = nico.urdf_text(self.config.hand_marker.radius_m, marker_rgba)
+        with tempfile.TemporaryDirectory(prefix="jattn-nico-") as folder:
+            path = Path(folder) / "nico.urdf"
+            path.write_text(urdf, encoding="utf-8")
+            self.robot = p.loadURDF(str(path), useFixedBase=True, physicsClientId=self._client)
+        self._joints: dict[str, int] = {}
+        self._links: dict[str, int] = {}
+        for index in range(p.getNumJoints(self.robot, physicsClientId=self._client)):
+            info = p.getJointInfo(self.robot, index, physicsClientId=self._client)
+            self._joints[info[1].decode()] = index
+            self._links[info[12].decode()] = index
+        self.table = self._add_table()
+        self.toys = {name: self._add_toy(toy) for name, toy in self.config.toys.items()}
+        self.arm_specs = nico.arm_joints(self.config.arm)
+        aspect = self.config.camera.width_px / self.config.camera.height_px
+        cam = self.config.camera
+        flat = p.computeProjectionMatrixFOV(cam.vfov_deg, aspect, cam.near_m, cam.far_m,
+                                            physicsClientId=self._client)
+        self._projection_gl = np.array(flat, dtype=float).reshape(4, 4).T
+        self.set_gaze(GazeConfig())
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._client is not None:
+            self._p.disconnect(physicsClientId=self._client)
+            self._client = None
+
+    # --- posing ---------------------------------------------------------------------------
+
+    def set_arm(self, joint_angles: np.ndarray, side: str | None = None) -> np.ndarray:
+        """Pose one arm (default: the configured one); returns the angles actually set (rad).
+
+        ``resetJointState`` ignores joint limits, so every command is clipped here.
+        """
+        specs = nico.arm_joints(side or self.config.arm)
+        angles = np.asarray(joint_angles, dtype=float)
+        clipped = np.clip(angles, [s.lower_rad for s in specs], [s.upper_rad for s in specs])
+        for spec, angle in zip(specs, clipped, strict=True):
+            self._p.resetJointState(self.robot, self._joints[spec.name], float(angle),
+                                    physicsClientId=self._client)
+        return clipped
+
+    def set_gaze(self, gaze: GazeConfig) -> None:
+        """Pose the 7 head/eye joints (degrees in the config, clipped to the limits)."""
+        for spec in nico.HEAD_JOINTS:
+            angle = np.radians(getattr(gaze, f"{spec.name}_deg"))
+            angle = float(np.clip(angle, spec.lower_rad, spec.upper_rad))
+            self._p.resetJointState(self.robot, self._joints[spec.name], angle,
+                                    physicsClientId=self._client)
+
+    # --- seeing ----------------------------------------------------------------------------
+
+    def eye_view(self, side: str) -> EyeView:
+        """The current view of the ``"left"`` or ``"right"`` eye camera.
+
+        The camera sits at the eye's centre and looks along the eye link's +X;
+        its pose follows the head and eye joints.
+        """
+        state = self._p.getLinkState(self.robot, self._links[f"{side}_eye"],
+                                     computeForwardKinematics=True, physicsClientId=self._client)
+        position = np.array(state[4])
+        axes = np.array(self._p.getMatrixFromQuaternion(state[5])).reshape(3, 3)
+        # Camera axes (OpenCV): x = link -Y (right), y = link -Z (down), z = link +X (forward).
+        rows = np.stack([-axes[:, 1], -axes[:, 2], axes[:, 0]])
+        cv_from_world = np.eye(4)
+        cv_from_world[:3, :3] = rows
+        cv_from_world[:3, 3] = -rows @ position
+        view_gl = np.diag([1.0, -1.0, -1.0, 1.0]) @ cv_from_world
+        camera = PinholeCamera.from_gl(view_gl, self._projection_gl, self.config.camera.width_px,
+                                       self.config.camera.height_px, world_from_robot_matrix())
+        return EyeView(view_gl=view_gl, projection_gl=self._projection_gl, camera=camera)
+
+    def render(self, view_gl: np.ndarray, projection_gl: np.ndarray, width_px: int,
+               height_px: int) -> np.ndarray:
+        """RGB image (H, W, 3) uint8 with TinyRenderer; rows from the top."""
+        p = self._p
+        _, _, rgba, _, _ = p.getCameraImage(
+            width_px, height_px,
+            viewMatrix=view_gl.T.reshape(-1).tolist(),
+            projectionMatrix=projection_gl.T.reshape(-1).tolist(),
+            renderer=p.ER_TINY_RENDERER, shadow=0, lightDirection=LIGHT_DIRECTION_WORLD,
+            flags=p.ER_NO_SEGMENTATION_MASK, physicsClientId=self._client, **LIGHT,
+        )
+        return np.asarray(rgba, dtype=np.uint8).reshape(height_px, width_px, 4)[:, :, :3].copy()
+
+    def render_eyes(self) -> tuple[tuple[np.ndarray, np.ndarray], tuple[PinholeCamera, PinholeCamera]]:
+        """Both eyes' images and camera models, (left, right)."""
+        images, cameras = [], []
+        for side in ("left", "right"):
+            view = self.eye_view(side)
+            cam = self.config.camera
+            images.append(self.render(view.view_gl, view.projection_gl, cam.width_px, cam.height_px))
+            cameras.append(view.camera)
+        return (images[0], images[1]), (cameras[0], cameras[1])
+
+    def observer_image(self, eye_robot: tuple[float, ...], target_robot: tuple[float, ...],
+                       width_px: int, height_px: int, vfov_deg: float = 50.0) -> np.ndarray:
+        """A render from an observer's viewpoint (robot-frame eye and target points)."""
+        p = self._p
+        eye, target = robot_to_world(np.array(eye_robot)), robot_to_world(np.array(target_robot))
+        view = p.computeViewMatrix(eye.tolist(), target.tolist(), [0, 0, 1],
+                                   physicsClientId=self._client)
+        proj = p.computeProjectionMatrixFOV(vfov_deg, width_px / height_px, 0.02, 5.0,
+                                            physicsClientId=self._client)
+        as_matrix = (lambda flat: np.array(flat, dtype=float).reshape(4, 4).T)
+        return self.render(as_matrix(view), as_matrix(proj), width_px, height_px)
+
+    # --- ground truth, for scoring only ----------------------------------------------------
+
+    def true_hand_position(self, side: str | None = None) -> np.ndarray:
+        """Centre of the hand marker in the robot frame (m). Scoring only."""
+        link = self._links[f"{side or self.config.arm}_hand_marker"]
+        state = self._p.getLinkState(self.robot, link, computeForwardKinematics=True,
+                                     physicsClientId=self._client)
+        return world_to_robot(np.array(state[4]))
+
+    def true_toy_positions(self) -> dict[str, np.ndarray]:
+        """Toy centres in the robot frame (m). Scoring only."""
+        return {name: world_to_robot(np.array(
+            self._p.getBasePositionAndOrientation(body, physicsClientId=self._client)[0]))
+            for name, body in self.toys.items()}
+
+    def true_link_position(self, link_name: str) -> np.ndarray:
+        """Origin of any Nico link in the robot frame (m). Scoring and tests only."""
+        state = self._p.getLinkState(self.robot, self._links[link_name],
+                                     computeForwardKinematics=True, physicsClientId=self._client)
+        return world_to_robot(np.array(state[4]))
+
+    def arm_collides(self, side: str | None = None) -> bool:
+        """Whether the posed arm's forearm or hand penetrates the table, torso or head."""
+        p, arm = self._p, side or self.config.arm
+        movers = [self._links[f"{arm}_{name}"] for name in ("forearm", "hand")]
+        body = [-1, self._links["head"]]  # -1: the torso (base link)
+        for link in movers:
+            if p.getClosestPoints(self.robot, self.table, 0.0, linkIndexA=link,
+                                  physicsClientId=self._client):
+                return True
+            for other in body:
+                if p.getClosestPoints(self.robot, self.robot, 0.0, linkIndexA=link,
+                                      linkIndexB=other, physicsClientId=self._client):
+                    return True
+        return False
+
+    # --- building --------------------------------------------------------------------------
+
+    def _add_table(self) -> int:
+        p, table = self._p, self.config.table
+        centre = np.array([0.0, table.top_y_m + TABLE_THICKNESS_M / 2,
+                           table.near_edge_z_m + table.depth_m / 2])
+        centre[0] = nico.INTERPUPILLARY_M / 2  # centred on Nico's midline
+        half = [table.depth_m / 2, table.width_m / 2, TABLE_THICKNESS_M / 2]  # world x, y, z
+        shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self._client)
+        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=(*table.rgb, 1.0),
+                                     physicsClientId=self._client)
+        return p.createMultiBody(0, shape, visual, robot_to_world(centre).tolist(),
+                                 physicsClientId=self._client)
+
+    def _add_toy(self, toy) -> int:
+        p = self._p
+        centre = np.array([toy.x_m, self.config.table.top_y_m - toy.radius_m, toy.z_m])
+        visual = p.createVisualShape(p.GEOM_SPHERE, radius=toy.radius_m,
+                                     rgbaColor=(*toy.rgb, 1.0), physicsClientId=self._client)
+        shape = p.createCollisionShape(p.GEOM_SPHERE, radius=toy.radius_m,
+                                       physicsClientId=self._client)
+        return p.createMultiBody(0, shape, visual, robot_to_world(centre).tolist(),
+                                 physicsClientId=self._client)
