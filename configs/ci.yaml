@@ -36,3 +36,7 @@ render:
   observer_target_m: [0.0, 0.2, 0.35]
   width_px: 320
   height_px: 240
+  gaze: {neck_pitch_deg: 30.0}
+  arm_deg: [60.0, 10.0, 0.0, 30.0, 0.0, 0.0]
+  preview_eye_m: [0.3, 0.0, 0.6]
+  preview_target_m: [0.0, 0.1, 0.05]

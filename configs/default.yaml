@@ -72,3 +72,9 @@ render:
   observer_target_m: [0.0, 0.2, 0.35]
   width_px: 640
   height_px: 480
+  # Nico looks down at the table with its arm raised toward the toys.
+  gaze: {neck_pitch_deg: 30.0}
+  arm_deg: [60.0, 10.0, 0.0, 30.0, 0.0, 0.0]
+  # A close view of Nico from in front and to its right, for the model's README.
+  preview_eye_m: [0.3, 0.0, 0.6]
+  preview_target_m: [0.0, 0.1, 0.05]

@@ -10,7 +10,7 @@ from __future__ import annotations
 import sys
 import traceback
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
@@ -23,11 +23,11 @@ app = typer.Typer(
 )
 
 ConfigOpt = Annotated[Path, typer.Option("--config", help="Config file.")]
-RunOpt = Annotated[Optional[str], typer.Option("--run", help="Run folder under runs/ "
+RunOpt = Annotated[str | None, typer.Option("--run", help="Run folder under runs/ "
                                                 "[default: run.name from the config].")]
-SetOpt = Annotated[Optional[list[str]], typer.Option(
+SetOpt = Annotated[list[str] | None, typer.Option(
     "--set", help="Override a config value: dotted.key=value (repeatable).")]
-SeedOpt = Annotated[Optional[int], typer.Option("--seed", min=0, help="Seed [default: run.seed].")]
+SeedOpt = Annotated[int | None, typer.Option("--seed", min=0, help="Seed [default: run.seed].")]
 VerboseOpt = Annotated[bool, typer.Option("--verbose", help="Tracebacks on errors.")]
 QuietOpt = Annotated[bool, typer.Option("--quiet", help="No progress or summary output.")]
 DEFAULT_CONFIG = Path("configs/default.yaml")
@@ -50,7 +50,7 @@ def _summary(quiet: bool, path: Path, metrics: dict) -> None:
 
 @app.command()
 def babble(
-    samples: Annotated[Optional[int], typer.Option(
+    samples: Annotated[int | None, typer.Option(
         "--samples", min=1, help="Babbling samples [default: babble.samples].")] = None,
     config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
     seed: SeedOpt = None, verbose: VerboseOpt = False, quiet: QuietOpt = False,

@@ -71,7 +71,7 @@ class Scene:
         cam = self.config.camera
         flat = p.computeProjectionMatrixFOV(cam.vfov_deg, aspect, cam.near_m, cam.far_m,
                                             physicsClientId=self._client)
-        self._projection_gl = np.array(flat, dtype=float).reshape(4, 4).T
+        self._projection_gl = _gl_matrix(flat)
         self.set_gaze(GazeConfig())
         return self
 
@@ -157,8 +157,7 @@ class Scene:
                                    physicsClientId=self._client)
         proj = p.computeProjectionMatrixFOV(vfov_deg, width_px / height_px, 0.02, 5.0,
                                             physicsClientId=self._client)
-        as_matrix = (lambda flat: np.array(flat, dtype=float).reshape(4, 4).T)
-        return self.render(as_matrix(view), as_matrix(proj), width_px, height_px)
+        return self.render(_gl_matrix(view), _gl_matrix(proj), width_px, height_px)
 
     # --- ground truth, for scoring only ----------------------------------------------------
 
@@ -219,3 +218,8 @@ class Scene:
                                        physicsClientId=self._client)
         return p.createMultiBody(0, shape, visual, robot_to_world(centre).tolist(),
                                  physicsClientId=self._client)
+
+
+def _gl_matrix(flat: list[float]) -> np.ndarray:
+    """PyBullet's column-major 16 floats -> a row-major 4x4 matrix."""
+    return np.array(flat, dtype=float).reshape(4, 4).T

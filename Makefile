@@ -1,0 +1,45 @@
+# jattn: the pipeline as file targets. `make all` and `make test` work on a fresh machine:
+# the virtual environment is itself a target.
+PYTHON ?= python3
+CONFIG ?= configs/default.yaml
+RUN ?= $(basename $(notdir $(CONFIG)))
+VENV := .venv
+BIN := $(VENV)/bin
+INSTALLED := $(VENV)/.installed
+JATTN := $(BIN)/jattn
+RUNDIR := runs/$(RUN)
+COMMON := --config $(CONFIG) --run $(RUN)
+# Code is an input of every artifact: a change to it reruns what it could have changed.
+SOURCES := $(shell find jattn -name '*.py' 2>/dev/null)
+
+.PHONY: all test figures lint bench clean venv
+
+all: $(RUNDIR)/babble.npz figures
+
+venv: $(INSTALLED)
+
+$(INSTALLED): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[test]'
+	touch $@
+
+$(RUNDIR)/babble.npz: $(CONFIG) $(SOURCES) $(INSTALLED)
+	$(JATTN) babble $(COMMON)
+
+figures: $(RUNDIR)/figures/observer.png
+
+$(RUNDIR)/figures/observer.png: $(CONFIG) $(SOURCES) $(INSTALLED)
+	$(JATTN) render $(COMMON)
+
+test: $(INSTALLED)
+	$(BIN)/python -m pytest -q
+	$(BIN)/ruff check jattn tests benchmarks
+
+lint: $(INSTALLED)
+	$(BIN)/ruff check jattn tests benchmarks
+
+bench: $(INSTALLED)
+	$(BIN)/python benchmarks/bench_perception.py
+
+clean:
+	rm -rf runs/$(RUN)
