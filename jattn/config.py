@@ -190,10 +190,10 @@ def _apply_override(raw: dict[str, Any], item: str) -> None:
         raise InputError(f"--set {item!r}: the value is not valid YAML") from exc
     node = raw
     parts = key.strip().split(".")
-    for part in parts[:-1]:
+    for depth, part in enumerate(parts[:-1]):
         child = node.setdefault(part, {})
         if not isinstance(child, dict):
-            raise InputError(f"--set {item!r}: {part} is not a section")
+            raise InputError(f"--set {item!r}: {'.'.join(parts[:depth + 1])} is not a section")
         node = child
     node[parts[-1]] = value
 

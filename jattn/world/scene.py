@@ -103,6 +103,11 @@ class Scene:
             self._p.resetJointState(self.robot, self._joints[spec.name], angle,
                                     physicsClientId=self._client)
 
+    def move_toy(self, name: str, position_m: np.ndarray) -> None:
+        """Put a toy's centre at a robot-frame position (m)."""
+        self._p.resetBasePositionAndOrientation(self.toys[name], robot_to_world(position_m).tolist(),
+                                                (0, 0, 0, 1), physicsClientId=self._client)
+
     # --- seeing ----------------------------------------------------------------------------
 
     def eye_view(self, side: str) -> EyeView:

@@ -89,7 +89,7 @@ def left_eye_home_world() -> tuple[float, float, float]:
     return (x, INTERPUPILLARY_M / 2, NECK_M + HEAD_JOINT_M + EYE_HEIGHT_M)
 
 
-def urdf_text(marker_radius_m: float = 0.015,
+def urdf_text(marker_radius_m: float = 0.025,
               marker_rgba: dict[str, tuple[float, float, float, float]] | None = None) -> str:
     """Nico's URDF. ``marker_rgba`` maps "left"/"right" to each hand marker's colour."""
     markers = marker_rgba or {"right": (1.0, 1.0, 0.0, 1.0), "left": (0.55, 0.0, 1.0, 1.0)}

@@ -1,0 +1,72 @@
+import numpy as np
+import pytest
+import yaml
+
+from jattn.artifacts import load_artifact, npz_bytes, write_artifact
+from jattn.errors import InputError
+
+
+def _write(run_dir, name="babble", inputs=None, value=1.0):
+    arrays = {"joint_angles": np.full((3, 6), value), "attempts": np.arange(3)}
+    return write_artifact(run_dir, name, arrays, schema=f"jattn.{name}/1", seed=7,
+                          config={"babble": {"samples": 3}}, metrics={"samples": 3},
+                          inputs=inputs)
+
+
+def test_round_trip_and_provenance(tmp_path):
+    _write(tmp_path)
+    artifact = load_artifact(tmp_path, "babble", "jattn.babble/1")
+    np.testing.assert_array_equal(artifact.arrays["joint_angles"], np.ones((3, 6)))
+    for key in ("schema", "jattn_version", "created_utc", "git", "seed", "config",
+                "config_sha256", "inputs", "npz_sha256", "metrics"):
+        assert key in artifact.meta
+    assert artifact.metrics == {"samples": 3}
+    assert not list(tmp_path.glob(".*.tmp")), "temporary files must not be left behind"
+
+
+def test_npz_bytes_depend_on_data_only():
+    arrays = {"a": np.arange(4.0), "b": np.eye(2)}
+    assert npz_bytes(arrays) == npz_bytes(dict(reversed(arrays.items())))
+    assert npz_bytes(arrays) != npz_bytes({"a": np.arange(4.0) + 1, "b": np.eye(2)})
+
+
+def test_missing_is_refused(tmp_path):
+    with pytest.raises(InputError, match=r"babble.npz not found; run `jattn babble` first"):
+        load_artifact(tmp_path, "babble", "jattn.babble/1")
+
+
+def test_corrupt_npz_is_refused(tmp_path):
+    path = _write(tmp_path)
+    data = bytearray(path.read_bytes())
+    data[-10] ^= 0xFF
+    path.write_bytes(bytes(data))
+    with pytest.raises(InputError, match="corrupt"):
+        load_artifact(tmp_path, "babble", "jattn.babble/1")
+
+
+def test_unknown_schema_major_is_refused(tmp_path):
+    _write(tmp_path)
+    header = tmp_path / "babble.yaml"
+    meta = yaml.safe_load(header.read_text())
+    meta["schema"] = "jattn.babble/2"
+    header.write_text(yaml.safe_dump(meta))
+    with pytest.raises(InputError, match="schema jattn.babble/2, this jattn reads jattn.babble/1"):
+        load_artifact(tmp_path, "babble", "jattn.babble/1")
+
+
+def test_wrong_schema_name_and_broken_header_are_refused(tmp_path):
+    _write(tmp_path)
+    with pytest.raises(InputError, match="expected jattn.pointing/1"):
+        load_artifact(tmp_path, "babble", "jattn.pointing/1")
+    (tmp_path / "babble.yaml").write_text("schema: [unclosed\n")
+    with pytest.raises(InputError, match="not valid YAML"):
+        load_artifact(tmp_path, "babble", "jattn.babble/1")
+
+
+def test_stale_input_is_refused(tmp_path):
+    upstream = _write(tmp_path)
+    _write(tmp_path, name="reach_model", inputs={"babble": upstream})
+    load_artifact(tmp_path, "reach_model", "jattn.reach_model/1")  # fresh: fine
+    _write(tmp_path, value=2.0)  # babble rerun with other data
+    with pytest.raises(InputError, match=r"stale: babble.npz changed.*rerun `jattn train-reach`"):
+        load_artifact(tmp_path, "reach_model", "jattn.reach_model/1")

@@ -1,0 +1,67 @@
+import pytest
+
+from jattn.config import load_config
+from jattn.errors import InputError
+from tests.conftest import CI_CONFIG, DEFAULT_CONFIG
+
+
+def test_shipped_configs_load():
+    default = load_config(DEFAULT_CONFIG)
+    assert default.babble.samples == 120  # the paper's babbling budget
+    assert set(default.world.toys) == {"LL", "M", "RR", "L", "R", "B"}
+    assert load_config(CI_CONFIG).run.name == "ci"
+
+
+def test_overrides_seed_and_run():
+    config = load_config(DEFAULT_CONFIG, overrides=["babble.samples=7", "world.camera.vfov_deg=60"],
+                         seed=11, run="mine")
+    assert (config.babble.samples, config.world.camera.vfov_deg) == (7, 60.0)
+    assert (config.run.seed, config.run.name) == (11, "mine")
+
+
+def _write(tmp_path, text):
+    path = tmp_path / "c.yaml"
+    path.write_text(text)
+    return path
+
+
+@pytest.mark.parametrize(("text", "expected"), [
+    ("babble: {sampels: 3}", "unknown key babble.sampels"),
+    ("babble: {samples: many}", "babble.samples must be int"),
+    ("babble: {samples: 2.5}", "babble.samples must be int"),
+    ("babble: {samples: 0}", "babble.samples must be >= 1"),
+    ("world: {camera: {vfov_deg: 200}}", "world.camera.vfov_deg must be < 150"),
+    ("world: {arm: middle}", "world.arm must be one of left, right"),
+    ("world: {toys: {X: {animal: owl, x_m: 0, z_m: 0.5, rgb: [1, 0]}}}",
+     "world.toys.X.rgb must have 3 items"),
+    ("world: {toys: {X: {animal: owl, z_m: 0.5, rgb: [1, 0, 0]}}}", "missing key world.toys.X.x_m"),
+    ("babble: [1, 2]", "babble must be a mapping"),
+])
+def test_bad_values_are_refused_with_file_and_key(tmp_path, text, expected):
+    path = _write(tmp_path, text)
+    with pytest.raises(InputError) as error:
+        load_config(path)
+    assert expected in str(error.value)
+    assert str(path) in str(error.value)
+
+
+def test_malformed_yaml_names_the_line(tmp_path):
+    path = _write(tmp_path, "babble:\n  samples: [1\n")
+    with pytest.raises(InputError, match=r"malformed YAML at line"):
+        load_config(path)
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(InputError, match="not found"):
+        load_config(tmp_path / "nope.yaml")
+
+
+@pytest.mark.parametrize(("override", "expected"), [
+    ("babble.samples", "expected dotted.key=value"),
+    ("babble.bogus=3", "unknown key babble.bogus"),
+    ("babble.samples=-5", "babble.samples must be >= 1"),
+    ("run.seed.x=1", "run.seed is not a section"),
+])
+def test_bad_overrides(override, expected):
+    with pytest.raises(InputError, match=expected):
+        load_config(DEFAULT_CONFIG, overrides=[override])
