@@ -32,8 +32,8 @@ babble:
     wrist_deviation_deg: [-20.0, 25.0]
 
 render:
-  observer_eye_m: [0.55, -0.35, 0.25]
-  observer_target_m: [0.0, 0.2, 0.35]
+  observer_eye_m: [0.35, -0.45, 1.1]
+  observer_target_m: [0.0, 0.15, 0.3]
   width_px: 320
   height_px: 240
   gaze: {neck_pitch_deg: 30.0}

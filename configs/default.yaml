@@ -67,9 +67,9 @@ babble:
     wrist_deviation_deg: [-20.0, 25.0]
 
 render:
-  # An observer standing at Nico's right, above the table, looking at the toys.
-  observer_eye_m: [0.55, -0.35, 0.25]
-  observer_target_m: [0.0, 0.2, 0.35]
+  # The caregiver's side of the table, above and to Nico's right (the viewpoint of Fig. 2).
+  observer_eye_m: [0.35, -0.45, 1.1]
+  observer_target_m: [0.0, 0.15, 0.3]
   width_px: 640
   height_px: 480
   # Nico looks down at the table with its arm raised toward the toys.

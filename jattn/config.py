@@ -124,8 +124,8 @@ class RenderConfig:
 
     gaze: GazeConfig = field(default_factory=GazeConfig)
     arm_deg: tuple[float, ...] = _range(length=6, default=(60.0, 10.0, 0.0, 30.0, 0.0, 0.0))
-    observer_eye_m: tuple[float, ...] = _range(length=3, default=(0.55, -0.35, 0.25))
-    observer_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.2, 0.35))
+    observer_eye_m: tuple[float, ...] = _range(length=3, default=(0.35, -0.45, 1.1))
+    observer_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.15, 0.3))
     preview_eye_m: tuple[float, ...] = _range(length=3, default=(0.3, 0.0, 0.6))
     preview_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.1, 0.05))
     width_px: int = _range(ge=32, le=2048, default=640)

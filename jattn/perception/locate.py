@@ -18,8 +18,13 @@ from jattn.perception.camera import PinholeCamera
 from jattn.perception.stereo import triangulate
 
 MAX_REPROJECTION_PX = 1.5  # larger means the two blobs are not the same ball
-# Measured/expected silhouette area; outside this the ball is partly hidden or not a ball.
-AREA_RATIO_RANGE = (0.75, 1.3)
+# PyBullet draws a sphere as a coarse polyhedron whose silhouette covers ~94% of the true
+# circle's area (measured on the six unoccluded toys at two head poses: 0.92-0.96).
+RENDERED_SPHERE_AREA_FACTOR = 0.94
+# Measured/expected silhouette area; below this a part of the ball is hidden (a forearm cutting
+# 8% of the disc already moves the centroid by ~1 px, ~5 mm in depth at 30 cm); above, the blob
+# is more than one ball.
+AREA_RATIO_RANGE = (0.92, 1.10)
 
 # Reasons a ball is not seen, in the order they are tested.
 REASONS = ("out_of_view", "ambiguous", "at_border", "inconsistent", "occluded")
@@ -46,6 +51,11 @@ def expected_area_px(camera: PinholeCamera, position: np.ndarray, radius_m: floa
     cos_alpha = cam[2] / distance
     f = float(np.sqrt(camera.K[0, 0] * camera.K[1, 1]))
     return float(np.pi * f**2 * rho**2 / cos_alpha**3)
+
+
+def area_ratio(area_px: float, camera: PinholeCamera, position: np.ndarray, radius_m: float) -> float:
+    """A blob's area over the area a whole rendered ball at ``position`` would have (1 = whole)."""
+    return area_px / (expected_area_px(camera, position, radius_m) * RENDERED_SPHERE_AREA_FACTOR)
 
 
 def ball_centre_pixel(camera: PinholeCamera, centroid_uv: np.ndarray,
@@ -91,7 +101,7 @@ def locate_ball(hsv_pair: tuple[np.ndarray, np.ndarray],
     if not errors[0] <= MAX_REPROJECTION_PX:
         return Sighting(None, "inconsistent", float(errors[0]))
     for blob, camera in ((left, cameras[0]), (right, cameras[1])):
-        ratio = blob.area_px / expected_area_px(camera, points[0], radius_m)
+        ratio = area_ratio(blob.area_px, camera, points[0], radius_m)
         if not AREA_RATIO_RANGE[0] <= ratio <= AREA_RATIO_RANGE[1]:
             return Sighting(None, "occluded", float(errors[0]))
     return Sighting(points[0], None, float(errors[0]))

@@ -6,7 +6,8 @@ import pytest
 from jattn.config import GazeConfig
 from jattn.perception.blobs import hue_of, to_hsv
 from jattn.perception.camera import PinholeCamera
-from jattn.perception.locate import ball_centre_pixel, locate_ball
+from jattn.perception.blobs import find_blobs
+from jattn.perception.locate import AREA_RATIO_RANGE, area_ratio, ball_centre_pixel, locate_ball
 from jattn.world.scene import Scene
 
 LOOK_AT_TABLE = GazeConfig(neck_pitch_deg=30.0)
@@ -27,14 +28,28 @@ def _look(scene, name):
 
 def test_triangulated_toy_centres_match_the_simulator(scene, record_property):
     truth = scene.true_toy_positions()
+    (left, right), (camera, right_camera) = scene.render_eyes()
+    baseline_m = float(np.linalg.norm(right_camera.centre_robot - camera.centre_robot))
     errors_mm = {}
     for name in scene.config.toys:
         sighting = _look(scene, name)
         assert sighting.seen, (name, sighting.reason)
-        errors_mm[name] = float(np.linalg.norm(sighting.position - truth[name]) * 1000)
+        error = camera.R @ (sighting.position - truth[name])  # in the left camera's axes
+        errors_mm[name] = float(np.linalg.norm(error) * 1000)
+        ray = camera.to_camera(truth[name])[0]
+        depth_m, ray = ray[2], ray / np.linalg.norm(ray)
+        along_m = float(error @ ray)
+        # Across the ray the error is sub-millimetre; along it, stereo resolution rules:
+        # one pixel of disparity is depth^2 / (f * baseline), about 20 mm at 0.35 m and 90 mm
+        # at 0.75 m for 4 cm between the eyes at 320x240, so allow a quarter of a pixel.
+        assert np.linalg.norm(error - along_m * ray) < 1e-3, name
+        assert abs(along_m) < 0.25 * depth_m**2 / (camera.K[0, 0] * baseline_m), name
+        # A whole ball's area is what the occlusion test expects, with room to spare.
+        blob = find_blobs(to_hsv(left), hue_of(scene.config.toys[name].rgb))[0]
+        ratio = area_ratio(blob.area_px, camera, sighting.position, scene.config.toys[name].radius_m)
+        assert AREA_RATIO_RANGE[0] + 0.02 < ratio < AREA_RATIO_RANGE[1] - 0.02, (name, ratio)
     record_property("toy_error_mm", errors_mm)
     print("triangulation error (mm):", {k: round(v, 2) for k, v in errors_mm.items()})
-    assert max(errors_mm.values()) < 5.0
 
 
 def test_out_of_view_toy_is_not_seen(scene):
