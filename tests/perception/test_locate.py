@@ -4,9 +4,8 @@ import numpy as np
 import pytest
 
 from jattn.config import GazeConfig
-from jattn.perception.blobs import hue_of, to_hsv
+from jattn.perception.blobs import find_blobs, hue_of, to_hsv
 from jattn.perception.camera import PinholeCamera
-from jattn.perception.blobs import find_blobs
 from jattn.perception.locate import AREA_RATIO_RANGE, area_ratio, ball_centre_pixel, locate_ball
 from jattn.world.scene import Scene
 
