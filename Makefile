@@ -9,8 +9,9 @@ INSTALLED := $(VENV)/.installed
 JATTN := $(BIN)/jattn
 RUNDIR := runs/$(RUN)
 COMMON := --config $(CONFIG) --run $(RUN)
-# Code is an input of every artifact: a change to it reruns what it could have changed.
-SOURCES := $(shell find jattn -name '*.py' 2>/dev/null)
+# Code and configs are inputs of every artifact: a change to either reruns what it could have
+# changed (a config may extend another, so all of configs/ counts).
+SOURCES := $(shell find jattn -name '*.py' 2>/dev/null) $(wildcard configs/*.yaml)
 
 .PHONY: all test figures lint bench clean venv
 
@@ -23,12 +24,12 @@ $(INSTALLED): pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[test]'
 	touch $@
 
-$(RUNDIR)/babble.npz: $(CONFIG) $(SOURCES) $(INSTALLED)
+$(RUNDIR)/babble.npz: $(SOURCES) $(INSTALLED)
 	$(JATTN) babble $(COMMON)
 
 figures: $(RUNDIR)/figures/observer.png
 
-$(RUNDIR)/figures/observer.png: $(CONFIG) $(SOURCES) $(INSTALLED)
+$(RUNDIR)/figures/observer.png: $(SOURCES) $(INSTALLED)
 	$(JATTN) render $(COMMON)
 
 test: $(INSTALLED)

@@ -148,6 +148,9 @@ def load_config(path: Path, overrides: list[str] | None = None,
                 seed: int | None = None, run: str | None = None) -> Config:
     """Read, override and validate a config file.
 
+    A file may start from another with ``extends: other.yaml`` (relative to it);
+    its own sections are merged over the other's, key by key.
+
     Args:
         path: the YAML file.
         overrides: ``dotted.key=value`` strings; values are parsed as YAML scalars.
@@ -158,8 +161,23 @@ def load_config(path: Path, overrides: list[str] | None = None,
         InputError: unreadable file, malformed YAML, bad override, unknown key,
             wrong type or out-of-range value.
     """
+    raw = _read(path, chain=())
+    for item in overrides or []:
+        _apply_override(raw, item)
+    if seed is not None:
+        raw.setdefault("run", {})["seed"] = seed
+    if run is not None:
+        raw.setdefault("run", {})["name"] = run
+    return _build(Config, raw, "", path)
+
+
+def _read(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
+    """One config file as a mapping, with its ``extends: FILE`` base merged underneath."""
     if not path.is_file():
-        raise InputError(f"config file {path} not found; pass --config FILE with an existing file")
+        where = f" (extended by {chain[-1]})" if chain else ""
+        raise InputError(f"config file {path} not found{where}; pass --config FILE with an existing file")
+    if path.resolve() in chain:
+        raise InputError(f"{path}: extends itself through {' -> '.join(map(str, chain))}")
     try:
         raw = yaml.safe_load(path.read_text(encoding="utf-8"))
     except yaml.YAMLError as exc:
@@ -171,13 +189,23 @@ def load_config(path: Path, overrides: list[str] | None = None,
     raw = {} if raw is None else raw
     if not isinstance(raw, dict):
         raise InputError(f"{path}: the top level must be a mapping of sections")
-    for item in overrides or []:
-        _apply_override(raw, item)
-    if seed is not None:
-        raw.setdefault("run", {})["seed"] = seed
-    if run is not None:
-        raw.setdefault("run", {})["name"] = run
-    return _build(Config, raw, "", path)
+    base = raw.pop("extends", None)
+    if base is None:
+        return raw
+    if not isinstance(base, str):
+        raise InputError(f"{path}: extends must be a file name, got {_kind(base)}")
+    return _merge(_read(path.parent / base, (*chain, path.resolve())), raw)
+
+
+def _merge(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
+    """``top`` over ``base``, section by section (mappings merge, everything else replaces)."""
+    merged = dict(base)
+    for key, value in top.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
 
 
 def _apply_override(raw: dict[str, Any], item: str) -> None:

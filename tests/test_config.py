@@ -65,3 +65,26 @@ def test_missing_file(tmp_path):
 def test_bad_overrides(override, expected):
     with pytest.raises(InputError, match=expected):
         load_config(DEFAULT_CONFIG, overrides=[override])
+
+
+def test_extends_merges_section_by_section(tmp_path):
+    (tmp_path / "base.yaml").write_text("babble: {samples: 9, max_attempts_per_sample: 4}\n")
+    child = _write(tmp_path, "extends: base.yaml\nbabble: {samples: 3}\n")
+    config = load_config(child)
+    assert (config.babble.samples, config.babble.max_attempts_per_sample) == (3, 4)
+
+
+def test_ci_config_is_the_default_experiment_reduced():
+    default, ci = load_config(DEFAULT_CONFIG), load_config(CI_CONFIG)
+    assert ci.world == default.world and ci.babble.gaze == default.babble.gaze
+    assert ci.babble.samples < default.babble.samples
+
+
+def test_extends_loops_and_missing_bases_are_refused(tmp_path):
+    (tmp_path / "a.yaml").write_text("extends: b.yaml\n")
+    (tmp_path / "b.yaml").write_text("extends: a.yaml\n")
+    with pytest.raises(InputError, match="extends itself"):
+        load_config(tmp_path / "a.yaml")
+    child = _write(tmp_path, "extends: nowhere.yaml\n")
+    with pytest.raises(InputError, match=r"nowhere.yaml not found \(extended by"):
+        load_config(child)
