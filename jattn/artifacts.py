@@ -94,7 +94,6 @@ def write_artifact(
     config: dict[str, Any],
     metrics: dict[str, Any],
     inputs: dict[str, Path] | None = None,
-    extra: dict[str, Any] | None = None,
 ) -> Path:
     """Write ``run_dir/name.npz`` and ``name.yaml`` atomically; returns the npz path.
 
@@ -107,7 +106,6 @@ def write_artifact(
         config: the resolved config section(s) the stage used.
         metrics: snake_case names with unit suffixes -> numbers.
         inputs: upstream artifact name -> its npz path; their digests are recorded.
-        extra: further top-level YAML fields (e.g. ``perception_mode``).
     """
     run_dir.mkdir(parents=True, exist_ok=True)
     payload = npz_bytes(arrays)
@@ -123,7 +121,6 @@ def write_artifact(
         "npz_sha256": sha256_bytes(payload),
         "metrics": _plain(metrics),
     }
-    meta.update(_plain(extra or {}))
     npz_path = run_dir / f"{name}.npz"
     _atomic_write(npz_path, payload)
     _atomic_write(run_dir / f"{name}.yaml", yaml.safe_dump(meta, sort_keys=False).encode("utf-8"))

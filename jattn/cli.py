@@ -28,6 +28,8 @@ RunOpt = Annotated[str | None, typer.Option("--run", help="Run folder under runs
 SetOpt = Annotated[list[str] | None, typer.Option(
     "--set", help="Override a config value: dotted.key=value (repeatable).")]
 SeedOpt = Annotated[int | None, typer.Option("--seed", min=0, help="Seed [default: run.seed].")]
+# main() reads --verbose from the raw arguments, so that it also covers errors raised
+# before a command runs; the option is declared per command for --help and parsing.
 VerboseOpt = Annotated[bool, typer.Option("--verbose", help="Tracebacks on errors.")]
 QuietOpt = Annotated[bool, typer.Option("--quiet", help="No progress or summary output.")]
 DEFAULT_CONFIG = Path("configs/default.yaml")
