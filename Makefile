@@ -15,7 +15,7 @@ SOURCES := $(shell find jattn -name '*.py' 2>/dev/null) $(wildcard configs/*.yam
 
 .PHONY: all test figures lint bench clean venv
 
-all: $(RUNDIR)/babble.npz figures
+all: $(RUNDIR)/pointing.npz $(RUNDIR)/reach_curve.npz figures
 
 venv: $(INSTALLED)
 
@@ -26,6 +26,17 @@ $(INSTALLED): pyproject.toml
 
 $(RUNDIR)/babble.npz: $(SOURCES) $(INSTALLED)
 	$(JATTN) babble $(COMMON)
+
+$(RUNDIR)/reach_model.npz: $(RUNDIR)/babble.npz $(SOURCES) $(INSTALLED)
+	$(JATTN) train-reach $(COMMON)
+
+# Also writes figures/fig2*.png.
+$(RUNDIR)/pointing.npz: $(RUNDIR)/reach_model.npz $(SOURCES) $(INSTALLED)
+	$(JATTN) point $(COMMON)
+
+# Babbles on its own (up to curve.budgets' largest, per seed); also writes figures/reach_curve.png.
+$(RUNDIR)/reach_curve.npz: $(SOURCES) $(INSTALLED)
+	$(JATTN) reach-curve $(COMMON)
 
 figures: $(RUNDIR)/figures/observer.png
 

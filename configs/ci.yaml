@@ -5,7 +5,25 @@ run:
   name: ci
 
 babble:
-  samples: 20
+  samples: 40
+
+forward_model:
+  rbf_widths: [1.8, 2.5]
+  rbf_ridges: [1.0e-10, 1.0e-8]
+  mlp_hidden: [16]
+  mlp_l2: [1.0e-4]
+  mlp_restarts: 1
+  fresh_poses: 40
+  jacobian_poses: 5
+
+point:
+  reachable_targets: 3
+  far_targets: 2
+
+curve:
+  budgets: [10, 20]
+  seeds: 1
+  reach_targets: 2
 
 render:
   width_px: 320

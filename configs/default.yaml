@@ -60,11 +60,47 @@ babble:
   # flexion the hand leaves the eyes' view (above the head, or against the face).
   joint_ranges:
     shoulder_flexion_deg: [0.0, 95.0]
-    shoulder_abduction_deg: [-20.0, 50.0]
+    shoulder_abduction_deg: [-45.0, 50.0]
     humeral_rotation_deg: [-40.0, 60.0]
     elbow_flexion_deg: [0.0, 110.0]
     wrist_flexion_deg: [-60.0, 60.0]
     wrist_deviation_deg: [-20.0, 25.0]
+
+forward_model:
+  # train-reach: the candidates, chosen between by 5-fold cross-validation on the babbled
+  # (perceived) hand positions. Widths are in joint-range units (each joint scaled to [-1, 1]).
+  folds: 5
+  rbf_widths: [0.8, 1.2, 1.8, 2.5, 3.5, 5.0]
+  rbf_ridges: [1.0e-12, 1.0e-10, 1.0e-8, 1.0e-6, 1.0e-4]
+  mlp_hidden: [16, 32, 64]
+  mlp_l2: [1.0e-5, 1.0e-4, 1.0e-3]
+  mlp_restarts: 2
+  fresh_poses: 300      # unseen random poses for scoring against the simulator
+  jacobian_poses: 50    # poses at which the analytic Jacobian is checked
+
+point:
+  controller:
+    gain: 0.5                 # alpha in theta <- theta + alpha J# D
+    max_step_rad: 0.15        # per 10 Hz tick: 1.5 rad/s
+    singular_threshold: 0.02  # m/rad: damping starts below this smallest singular value
+    max_damping: 0.05         # m/rad
+    max_ticks: 100            # 10 s at the paper's 10 Hz
+    tolerance_m: 0.003        # reached
+    stall_m: 0.002            # "the arm movement stops": < 2 mm closer over stall_ticks
+    stall_ticks: 4
+    settle_rad: 0.01          # pointing at rest: shoulder window means move < 0.6 deg
+    extension_tolerance_rad: 0.21  # elbow within 12 deg of straight is "extended"
+  start_deg: [20.0, 10.0, 0.0, 60.0, 0.0, 0.0]  # arm resting, bent, in front of the body
+  eye_pitch_deg: 10.0         # eyes pitched down while the neck foveates the target
+  reachable_targets: 30
+  far_targets: 20
+  far_distance_m: [0.45, 0.9]  # from the shoulder; the arm reaches ~0.3 m
+  ik_iterations: 200           # the PyBullet IK peer
+
+curve:
+  budgets: [15, 30, 60, 120, 240, 480]
+  seeds: 3
+  reach_targets: 10
 
 render:
   # The caregiver's side of the table, above and to Nico's right (the viewpoint of Fig. 2).
@@ -75,6 +111,9 @@ render:
   # Nico looks down at the table with its arm raised toward the toys.
   gaze: {neck_pitch_deg: 30.0}
   arm_deg: [60.0, 10.0, 0.0, 30.0, 0.0, 0.0]
+  # Fig. 2: from Nico's right, at the table, so that the pointing arm is seen side-on.
+  fig2_eye_m: [0.9, -0.3, 0.2]
+  fig2_target_m: [0.0, 0.15, 0.35]
   # A close view of Nico from in front and to its right, for the model's README.
   preview_eye_m: [0.3, 0.0, 0.6]
   preview_target_m: [0.0, 0.1, 0.05]

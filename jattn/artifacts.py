@@ -31,6 +31,7 @@ PRODUCED_BY = {
     "babble": "jattn babble",
     "reach_model": "jattn train-reach",
     "pointing": "jattn point",
+    "reach_curve": "jattn reach-curve",
     "headpose": "jattn collect-headpose",
     "rbfn": "jattn train-rbfn",
     "evaluation": "jattn evaluate",
@@ -127,13 +128,19 @@ def write_artifact(
     return npz_path
 
 
-def load_artifact(run_dir: Path, name: str, schema: str) -> Artifact:
+def load_artifact(run_dir: Path, name: str, schema: str,
+                  config: dict[str, Any] | None = None) -> Artifact:
     """Load and verify ``run_dir/name.{npz,yaml}``.
+
+    Args:
+        config: config sections the caller works with; each must equal the section
+            the artifact was made with (e.g. ``world``: a model of another body is stale).
 
     Raises:
         InputError: missing files, unreadable YAML, a schema of another name or
-            major version, an npz whose digest differs from the recorded one, or
-            an input artifact that changed since this one was made.
+            major version, an npz whose digest differs from the recorded one, an
+            input artifact that changed since this one was made, or a config
+            section that differs from the one it was made with.
     """
     rerun = PRODUCED_BY.get(name, "the stage that writes it")
     npz_path, yaml_path = run_dir / f"{name}.npz", run_dir / f"{name}.yaml"
@@ -155,6 +162,10 @@ def load_artifact(run_dir: Path, name: str, schema: str) -> Artifact:
             raise InputError(
                 f"{npz_path} is stale: {upstream_path.name} changed since it was made; rerun `{rerun}`"
             )
+    for section, wanted in (config or {}).items():
+        if (meta.get("config") or {}).get(section) != _plain(wanted):
+            raise InputError(f"{npz_path} is stale: it was made with another `{section}` config "
+                             f"section than this one; rerun `{rerun}`")
     try:
         with np.load(npz_path, allow_pickle=False) as archive:
             arrays = {key: archive[key] for key in archive.files}

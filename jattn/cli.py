@@ -70,6 +70,84 @@ def babble(
     _summary(quiet, path, metrics)
 
 
+@app.command("train-reach")
+def train_reach(
+    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
+    seed: SeedOpt = None, verbose: VerboseOpt = False, quiet: QuietOpt = False,
+) -> None:
+    """Learn the arm's forward model from babbling (network chosen by cross-validation)."""
+    cfg = _load(config, set_, seed, run)
+    from jattn.artifacts import load_artifact, write_artifact
+    from jattn.progress import progress_bar
+    from jattn.stages import babble as upstream
+    from jattn.stages import train_reach as stage
+
+    run_dir = RUNS / cfg.run.name
+    babble_data = load_artifact(run_dir, "babble", upstream.SCHEMA, cfg.section("world"))
+    arrays, metrics = stage.run(cfg, babble_data, progress_bar("train-reach", quiet))
+    path = write_artifact(run_dir, "reach_model", arrays, schema=stage.SCHEMA, seed=cfg.run.seed,
+                          config=cfg.section(*stage.SECTIONS), metrics=metrics,
+                          inputs={"babble": run_dir / "babble.npz"})
+    _summary(quiet, path, metrics)
+
+
+@app.command()
+def point(
+    target: Annotated[list[str] | None, typer.Option(
+        "--target", help="Also reach/point at X,Y,Z (m, robot frame; repeatable).")] = None,
+    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
+    seed: SeedOpt = None, verbose: VerboseOpt = False, quiet: QuietOpt = False,
+) -> None:
+    """Reach for targets in reach, point at the toys and at targets beyond reach; Fig. 2."""
+    extra_targets = [_parse_point("--target", text) for text in target or []]
+    cfg = _load(config, set_, seed, run)
+    from jattn.artifacts import load_artifact, write_artifact
+    from jattn.figures import fig2
+    from jattn.progress import progress_bar
+    from jattn.stages import point as stage
+    from jattn.stages import train_reach as upstream
+
+    run_dir = RUNS / cfg.run.name
+    model = load_artifact(run_dir, "reach_model", upstream.SCHEMA, cfg.section("world"))
+    arrays, metrics = stage.run(cfg, model, progress_bar("point", quiet), extra_targets)
+    path = write_artifact(run_dir, "pointing", arrays, schema=stage.SCHEMA, seed=cfg.run.seed,
+                          config=cfg.section(*stage.SECTIONS), metrics=metrics,
+                          inputs={"reach_model": run_dir / "reach_model.npz"})
+    figures = fig2.render(cfg, load_artifact(run_dir, "pointing", stage.SCHEMA), run_dir / "figures")
+    _summary(quiet, path, metrics)
+    if not quiet:
+        for index in stage.given_targets(arrays):
+            typer.echo(f"target {arrays['target_m'][index].round(3).tolist()}: "
+                       f"{'visual feedback' if arrays['feedback'][index] else 'model only'}, "
+                       f"hand {arrays['final_error_mm'][index]:.1f} mm from it, "
+                       f"pointing {arrays['pointing_error_deg'][index]:.1f} deg off, "
+                       f"elbow cut {'yes' if arrays['elbow_cut_tick'][index] >= 0 else 'no'}")
+        typer.echo(f"wrote {figures[-1]} and {len(figures) - 1} per-toy images")
+
+
+@app.command("reach-curve")
+def reach_curve(
+    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
+    seed: SeedOpt = None, verbose: VerboseOpt = False, quiet: QuietOpt = False,
+) -> None:
+    """Forward-model and reaching error against the babbling budget (figures/reach_curve.png)."""
+    cfg = _load(config, set_, seed, run)
+    from jattn.artifacts import load_artifact, write_artifact
+    from jattn.figures import reach_curve as figure
+    from jattn.progress import progress_bar
+    from jattn.stages import reach_curve as stage
+
+    run_dir = RUNS / cfg.run.name
+    arrays, metrics = stage.run(cfg, progress_bar("reach-curve", quiet))
+    path = write_artifact(run_dir, "reach_curve", arrays, schema=stage.SCHEMA, seed=cfg.run.seed,
+                          config=cfg.section(*stage.SECTIONS), metrics=metrics)
+    plot = figure.render(load_artifact(run_dir, "reach_curve", stage.SCHEMA),
+                         run_dir / "figures" / "reach_curve.png")
+    _summary(quiet, path, metrics)
+    if not quiet:
+        typer.echo(f"wrote {plot}")
+
+
 @app.command()
 def render(
     config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
@@ -83,6 +161,18 @@ def render(
     if not quiet:
         for path in paths:
             typer.echo(f"wrote {path}")
+
+
+def _parse_point(flag: str, text: str) -> tuple[float, float, float]:
+    """``"x,y,z"`` -> three finite floats, or a bad-input error naming the flag."""
+    parts = text.split(",")
+    try:
+        values = tuple(float(part) for part in parts)
+    except ValueError:
+        values = ()
+    if len(values) != 3 or not all(value == value and abs(value) != float("inf") for value in values):
+        raise InputError(f"{flag} {text!r}: expected three finite numbers X,Y,Z (m, robot frame)")
+    return values
 
 
 def main(argv: list[str] | None = None) -> int:

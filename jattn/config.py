@@ -103,7 +103,7 @@ class BabbleRangesConfig:
     """Per-joint [low, high] babbling range in degrees, inside the joint limits."""
 
     shoulder_flexion_deg: tuple[float, ...] = _range(length=2, default=(0.0, 95.0))
-    shoulder_abduction_deg: tuple[float, ...] = _range(length=2, default=(-20.0, 50.0))
+    shoulder_abduction_deg: tuple[float, ...] = _range(length=2, default=(-45.0, 50.0))
     humeral_rotation_deg: tuple[float, ...] = _range(length=2, default=(-40.0, 60.0))
     elbow_flexion_deg: tuple[float, ...] = _range(length=2, default=(0.0, 110.0))
     wrist_flexion_deg: tuple[float, ...] = _range(length=2, default=(-60.0, 60.0))
@@ -119,6 +119,58 @@ class BabbleConfig:
 
 
 @dataclass(frozen=True)
+class ForwardModelConfig:
+    """``train-reach``: the candidate networks, chosen between by k-fold cross-validation."""
+
+    folds: int = _range(ge=2, le=20, default=5)
+    rbf_widths: tuple[float, ...] = _range(gt=0, default=(0.8, 1.2, 1.8, 2.5, 3.5, 5.0))
+    rbf_ridges: tuple[float, ...] = _range(gt=0, default=(1e-12, 1e-10, 1e-8, 1e-6, 1e-4))
+    mlp_hidden: tuple[int, ...] = _range(ge=1, le=512, default=(16, 32, 64))
+    mlp_l2: tuple[float, ...] = _range(ge=0, default=(1e-5, 1e-4, 1e-3))
+    mlp_restarts: int = _range(ge=1, le=20, default=2)
+    fresh_poses: int = _range(ge=10, le=100_000, default=300)
+    jacobian_poses: int = _range(ge=1, le=10_000, default=50)
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """The reaching/pointing controller (jattn/learning/reaching.py), per 10 Hz tick."""
+
+    gain: float = _range(gt=0, le=1, default=0.5)
+    max_step_rad: float = _range(gt=0, le=1, default=0.15)
+    singular_threshold: float = _range(ge=0, default=0.02)
+    max_damping: float = _range(ge=0, default=0.05)
+    max_ticks: int = _range(ge=1, le=10_000, default=100)
+    tolerance_m: float = _range(gt=0, default=0.003)
+    stall_m: float = _range(ge=0, default=0.002)
+    stall_ticks: int = _range(ge=1, le=1000, default=4)
+    settle_rad: float = _range(gt=0, default=0.01)
+    extension_tolerance_rad: float = _range(ge=0, le=1.0, default=0.21)
+
+
+@dataclass(frozen=True)
+class PointConfig:
+    """``point``: reaching and pointing evaluation."""
+
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    start_deg: tuple[float, ...] = _range(length=6, default=(20.0, 10.0, 0.0, 60.0, 0.0, 0.0))
+    eye_pitch_deg: float = _range(ge=-30, le=30, default=10.0)
+    reachable_targets: int = _range(ge=1, le=10_000, default=30)
+    far_targets: int = _range(ge=0, le=10_000, default=20)
+    far_distance_m: tuple[float, ...] = _range(gt=0, length=2, default=(0.45, 0.9))
+    ik_iterations: int = _range(ge=1, le=10_000, default=200)
+
+
+@dataclass(frozen=True)
+class CurveConfig:
+    """``reach-curve``: forward-model and reaching error against the babbling budget."""
+
+    budgets: tuple[int, ...] = _range(ge=2, default=(15, 30, 60, 120, 240, 480))
+    seeds: int = _range(ge=1, le=100, default=3)
+    reach_targets: int = _range(ge=1, le=10_000, default=10)
+
+
+@dataclass(frozen=True)
 class RenderConfig:
     """Scene renders: Nico's pose and an observer camera (robot-frame points, m)."""
 
@@ -126,6 +178,8 @@ class RenderConfig:
     arm_deg: tuple[float, ...] = _range(length=6, default=(60.0, 10.0, 0.0, 30.0, 0.0, 0.0))
     observer_eye_m: tuple[float, ...] = _range(length=3, default=(0.35, -0.45, 1.1))
     observer_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.15, 0.3))
+    fig2_eye_m: tuple[float, ...] = _range(length=3, default=(0.9, -0.3, 0.2))
+    fig2_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.15, 0.35))
     preview_eye_m: tuple[float, ...] = _range(length=3, default=(0.3, 0.0, 0.6))
     preview_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.1, 0.05))
     width_px: int = _range(ge=32, le=2048, default=640)
@@ -137,6 +191,9 @@ class Config:
     run: RunConfig = field(default_factory=RunConfig)
     world: WorldConfig = field(default_factory=WorldConfig)
     babble: BabbleConfig = field(default_factory=BabbleConfig)
+    forward_model: ForwardModelConfig = field(default_factory=ForwardModelConfig)
+    point: PointConfig = field(default_factory=PointConfig)
+    curve: CurveConfig = field(default_factory=CurveConfig)
     render: RenderConfig = field(default_factory=RenderConfig)
 
     def section(self, *names: str) -> dict[str, Any]:

@@ -70,3 +70,10 @@ def test_stale_input_is_refused(tmp_path):
     _write(tmp_path, value=2.0)  # babble rerun with other data
     with pytest.raises(InputError, match=r"stale: babble.npz changed.*rerun `jattn train-reach`"):
         load_artifact(tmp_path, "reach_model", "jattn.reach_model/1")
+
+
+def test_artifact_made_with_another_config_section_is_stale(tmp_path):
+    _write(tmp_path)
+    load_artifact(tmp_path, "babble", "jattn.babble/1", config={"babble": {"samples": 3}})
+    with pytest.raises(InputError, match="another `babble` config section"):
+        load_artifact(tmp_path, "babble", "jattn.babble/1", config={"babble": {"samples": 4}})

@@ -20,11 +20,17 @@ MIN_AREA_PX = 3  # smaller components are noise, not objects
 
 @dataclass(frozen=True)
 class Blob:
-    """One connected region of a colour: centroid (u, v) px, area px, whether it touches the border."""
+    """One connected region of a colour: centroid (u, v) px, area px, whether it touches the border.
+
+    ``mask`` is the region's own bounding box (uint8 0/255) and ``origin_uv`` that box's
+    top-left pixel, so its outline can be traced without the rest of the image.
+    """
 
     centroid_uv: np.ndarray
     area_px: float
     touches_border: bool
+    mask: np.ndarray
+    origin_uv: tuple[int, int]
 
 
 def hue_of(rgb: tuple[float, ...]) -> float:
@@ -62,8 +68,10 @@ def find_blobs(hsv: np.ndarray, hue: float) -> list[Blob]:
         x, y, w, h, area = stats[label]
         if area < MIN_AREA_PX:
             continue
-        moments = cv2.moments((labels[y:y + h, x:x + w] == label).astype(np.uint8), binaryImage=True)
+        local = (labels[y:y + h, x:x + w] == label).astype(np.uint8) * 255
+        moments = cv2.moments(local, binaryImage=True)
         centroid = np.array([x + moments["m10"] / moments["m00"], y + moments["m01"] / moments["m00"]])
         border = x == 0 or y == 0 or x + w == width or y + h == height
-        blobs.append(Blob(centroid_uv=centroid, area_px=float(area), touches_border=bool(border)))
+        blobs.append(Blob(centroid_uv=centroid, area_px=float(area), touches_border=bool(border),
+                          mask=local, origin_uv=(int(x), int(y))))
     return sorted(blobs, key=lambda blob: -blob.area_px)

@@ -1,10 +1,14 @@
 """Locating a coloured ball of known radius in the robot frame from both eyes' images.
 
-A ball is reported at a position only if each eye sees exactly one whole blob
-of its colour, the two blobs triangulate consistently, and each blob has the
-area a whole ball at that distance would have. Anything else -- out of view,
-cut by the image border, partly occluded, ambiguous -- is "not seen", with a
-reason, never a wrong position.
+A ball is reported at a position only if each eye sees exactly one blob of
+its colour and the two triangulate consistently. A blob with the area a whole
+ball at that distance would have gives its (perspective-corrected) centroid;
+a blob with part of the ball hidden -- typically by Nico's own forearm, when
+it looks along its arm -- gives the centre of the cone that its visible rim
+fits (``perception/cone.py``), provided that rim covers at least half the
+circle and its size matches the ball's at the triangulated distance.
+Anything else -- out of view, cut by the image border, hidden beyond that,
+ambiguous -- is "not seen", with a reason, never a wrong position.
 """
 
 from __future__ import annotations
@@ -13,8 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jattn.perception.blobs import find_blobs
+from jattn.perception.blobs import Blob, find_blobs
 from jattn.perception.camera import PinholeCamera
+from jattn.perception.cone import fit_cone, outline_rays
 from jattn.perception.stereo import triangulate
 
 MAX_REPROJECTION_PX = 1.5  # larger means the two blobs are not the same ball
@@ -25,6 +30,8 @@ RENDERED_SPHERE_AREA_FACTOR = 0.94
 # 8% of the disc already moves the centroid by ~1 px, ~5 mm in depth at 30 cm); above, the blob
 # is more than one ball.
 AREA_RATIO_RANGE = (0.92, 1.10)
+MIN_RIM_COVERAGE = 0.5  # a partly hidden ball must show at least half of its outline
+RIM_RADIUS_TOLERANCE = 0.08  # fitted vs expected angular radius, relative
 
 # Reasons a ball is not seen, in the order they are tested.
 REASONS = ("out_of_view", "ambiguous", "at_border", "inconsistent", "occluded")
@@ -37,6 +44,7 @@ class Sighting:
     position: np.ndarray | None
     reason: str | None = None
     reprojection_px: float = float("nan")
+    partial: bool = False  # located from the visible rim of a partly hidden ball
 
     @property
     def seen(self) -> bool:
@@ -98,10 +106,35 @@ def locate_ball(hsv_pair: tuple[np.ndarray, np.ndarray],
             rho = float(np.arcsin(min(radius_m / distance, 1.0)))
             centres.append(ball_centre_pixel(camera, blob.centroid_uv, rho))
         points, errors = triangulate(cameras[0], cameras[1], centres[0], centres[1])
+        ratios = [area_ratio(blob.area_px, camera, points[0], radius_m)
+                  for blob, camera in ((left, cameras[0]), (right, cameras[1]))]
+        whole = all(AREA_RATIO_RANGE[0] <= ratio <= AREA_RATIO_RANGE[1] for ratio in ratios)
+        if whole and errors[0] <= MAX_REPROJECTION_PX:
+            return Sighting(points[0], None, float(errors[0]))
+        if any(ratio > AREA_RATIO_RANGE[1] for ratio in ratios):
+            return Sighting(None, "inconsistent", float(errors[0]))
+    return _locate_from_rims((left, right), cameras, radius_m)
+
+
+def _locate_from_rims(blobs: tuple[Blob, Blob], cameras: tuple[PinholeCamera, PinholeCamera],
+                      radius_m: float) -> Sighting:
+    """The partly-hidden route: triangulate the centres of the cones the visible rims fit."""
+    rng = np.random.default_rng(0)  # RANSAC draws, fixed so that perception is repeatable
+    pixels, cones = [], []
+    for blob, camera in zip(blobs, cameras, strict=True):
+        focal = float(np.sqrt(camera.K[0, 0] * camera.K[1, 1]))
+        cone = fit_cone(outline_rays(camera, blob.mask, blob.origin_uv), focal, rng)
+        if cone is None or cone.rim_coverage < MIN_RIM_COVERAGE:
+            return Sighting(None, "occluded")
+        cones.append((cone, focal))
+        pixels.append((camera.K @ (cone.direction / cone.direction[2]))[:2])
+    points, errors = triangulate(cameras[0], cameras[1], pixels[0], pixels[1])
     if not errors[0] <= MAX_REPROJECTION_PX:
         return Sighting(None, "inconsistent", float(errors[0]))
-    for blob, camera in ((left, cameras[0]), (right, cameras[1])):
-        ratio = area_ratio(blob.area_px, camera, points[0], radius_m)
-        if not AREA_RATIO_RANGE[0] <= ratio <= AREA_RATIO_RANGE[1]:
+    for (cone, focal), camera in zip(cones, cameras, strict=True):
+        expected = float(np.arcsin(min(radius_m / np.linalg.norm(points[0] - camera.centre_robot), 1)))
+        # Outline pixel centres lie about half a pixel inside the true silhouette.
+        fitted = cone.angular_radius_rad + 0.5 / focal
+        if abs(fitted - expected) > RIM_RADIUS_TOLERANCE * expected:
             return Sighting(None, "occluded", float(errors[0]))
-    return Sighting(points[0], None, float(errors[0]))
+    return Sighting(points[0], None, float(errors[0]), partial=True)

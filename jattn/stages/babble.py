@@ -18,8 +18,7 @@ import numpy as np
 
 from jattn.config import Config
 from jattn.errors import InputError
-from jattn.perception.blobs import hue_of, to_hsv
-from jattn.perception.locate import REASONS, locate_ball
+from jattn.perception.locate import REASONS
 from jattn.progress import Progress, no_progress
 from jattn.seeding import generator
 from jattn.world.scene import Scene
@@ -54,8 +53,6 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
     """
     settings, world = config.babble, config.world
     rng = generator(config.run.seed, "babble")
-    marker = world.hand_marker
-    hue = hue_of(marker.right_rgb if world.arm == "right" else marker.left_rgb)
     angles, perceived, truth, attempts = [], [], [], []
     unseen = dict.fromkeys(REASONS, 0)
     collisions = frames = 0
@@ -69,10 +66,8 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
                 if scene.arm_collides():
                     collisions += 1
                     continue
-                images, cameras = scene.render_eyes()
+                sighting = scene.see_hand()
                 frames += 1
-                sighting = locate_ball((to_hsv(images[0]), to_hsv(images[1])), cameras, hue,
-                                       marker.radius_m)
                 if not sighting.seen:
                     unseen[sighting.reason] += 1
                     continue

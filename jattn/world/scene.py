@@ -16,7 +16,9 @@ import numpy as np
 
 from jattn.config import GazeConfig, WorldConfig
 from jattn.frames import robot_to_world, world_from_robot_matrix, world_to_robot
+from jattn.perception.blobs import hue_of, to_hsv
 from jattn.perception.camera import PinholeCamera
+from jattn.perception.locate import Sighting, locate_ball
 from jattn.world.bullet import connect_direct
 from jattn.world.nico import model as nico
 
@@ -153,6 +155,14 @@ class Scene:
             cameras.append(view.camera)
         return (images[0], images[1]), (cameras[0], cameras[1])
 
+    def see_hand(self) -> Sighting:
+        """Nico's stereo vision looking for its own (configured) hand, as it is posed now."""
+        marker = self.config.hand_marker
+        rgb = marker.right_rgb if self.config.arm == "right" else marker.left_rgb
+        images, cameras = self.render_eyes()
+        return locate_ball((to_hsv(images[0]), to_hsv(images[1])), cameras, hue_of(rgb),
+                           marker.radius_m)
+
     def observer_image(self, eye_robot: tuple[float, ...], target_robot: tuple[float, ...],
                        width_px: int, height_px: int, vfov_deg: float = 50.0) -> np.ndarray:
         """A render from an observer's viewpoint (robot-frame eye and target points)."""
@@ -184,6 +194,21 @@ class Scene:
         state = self._p.getLinkState(self.robot, self._links[link_name],
                                      computeForwardKinematics=True, physicsClientId=self._client)
         return world_to_robot(np.array(state[4]))
+
+    def ik_peer(self, target_m: np.ndarray, iterations: int) -> np.ndarray:
+        """PyBullet's own IK on the true kinematics for the hand centre; the arm's 6 angles (rad).
+
+        A peer to compare the learned controller with, never used by it. The result is
+        clipped to the joint limits (PyBullet's damped least squares may overshoot them).
+        """
+        p, link = self._p, self._links[f"{self.config.arm}_hand_marker"]
+        movable = [index for index in range(p.getNumJoints(self.robot, physicsClientId=self._client))
+                   if p.getJointInfo(self.robot, index, physicsClientId=self._client)[2] != p.JOINT_FIXED]
+        solution = p.calculateInverseKinematics(
+            self.robot, link, robot_to_world(np.asarray(target_m)).tolist(),
+            maxNumIterations=iterations, residualThreshold=1e-6, physicsClientId=self._client)
+        by_joint = dict(zip(movable, solution, strict=True))
+        return np.array([by_joint[self._joints[spec.name]] for spec in self.arm_specs])
 
     def arm_collides(self, side: str | None = None) -> bool:
         """Whether the posed arm's forearm or hand penetrates the table, torso or head."""

@@ -73,8 +73,22 @@ def test_partly_hidden_toy_is_not_seen(scene):
     offset = np.cross(direction, [0, 1.0, 0]) * 0.04  # sideways by one radius
     scene.move_toy("M", eye + direction * 0.45 + offset)
     sighting = _look(scene, "B")
-    assert not sighting.seen
-    assert sighting.reason in {"occluded", "inconsistent", "ambiguous"}
+    # Either located from its visible rim, at the right place, or not seen at all.
+    if sighting.seen:
+        assert sighting.partial
+        # B is 0.75 m away, where one pixel of disparity is ~90 mm of depth.
+        assert np.linalg.norm(sighting.position - truth["B"]) < 0.02
+    else:
+        assert sighting.reason in {"occluded", "inconsistent"}
+
+
+def test_mostly_hidden_toy_is_not_seen(scene):
+    truth = scene.true_toy_positions()
+    eye = np.array([0.02, 0.0, 0.0]) + scene.eye_view("left").camera.centre_robot
+    direction = (truth["B"] - eye) / np.linalg.norm(truth["B"] - eye)
+    scene.move_toy("M", eye + direction * 0.45)  # M right in front of B: B's rim mostly hidden
+    sighting = _look(scene, "B")
+    assert not sighting.seen and sighting.reason in {"occluded", "inconsistent", "out_of_view"}
 
 
 def test_two_toys_of_one_colour_are_ambiguous(ci_config):

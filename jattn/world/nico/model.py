@@ -61,14 +61,16 @@ HEAD_JOINTS: tuple[JointSpec, ...] = (
 # hangs straight down; flexion raises it forward, abduction raises it sideways.
 ARM_JOINTS: tuple[tuple[str, float, float], ...] = (
     ("shoulder_flexion", *_deg(-40, 170)),
-    ("shoulder_abduction", *_deg(-30, 150)),
+    ("shoulder_abduction", *_deg(-45, 150)),  # negative: across the front of the body
     ("humeral_rotation", *_deg(-70, 90)),
     ("elbow_flexion", *_deg(0, 145)),
     ("wrist_flexion", *_deg(-70, 70)),
     ("wrist_deviation", *_deg(-25, 30)),
 )
-# The two "elbow" joints dropped from the Jacobian when pointing (paper eq. 3).
+# The two "elbow" joints dropped from the Jacobian when pointing (paper eq. 3), and the two
+# shoulder joints that then aim the stretched arm.
 ELBOW_JOINTS = (2, 3)
+SHOULDER_JOINTS = (0, 1)
 
 
 def head_joints() -> tuple[JointSpec, ...]:

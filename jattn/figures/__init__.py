@@ -1,0 +1,1 @@
+"""Figures, made from artifacts only (and, for scene renders, the world config)."""

@@ -1,0 +1,109 @@
+"""``train-reach``: the arm's forward model from babbling (paper III-A), chosen by cross-validation.
+
+Learning sees the babbled joint angles and the *perceived* hand positions only.
+The simulator enters afterwards, for scoring: fresh random poses (never seen in
+training) are put to the true kinematics and compared with the model.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from jattn.artifacts import Artifact
+from jattn.config import Config
+from jattn.learning import model_selection
+from jattn.learning.forward_model import Scaling, finite_difference_jacobian
+from jattn.progress import Progress, no_progress
+from jattn.seeding import generator
+from jattn.stages.babble import babble_ranges_rad
+from jattn.world.nico.model import arm_joints
+from jattn.world.scene import Scene
+
+SCHEMA = "jattn.reach_model/1"
+SECTIONS = ("run", "world", "babble", "forward_model")
+
+
+def run(config: Config, babble: Artifact,
+        progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
+    """Select, fit and score the forward model.
+
+    Returns:
+        arrays: ``model_*`` (the network, see ``forward_model.model_from_arrays``),
+        ``joint_lower_rad``/``joint_upper_rad`` (the babbled range: the model's domain),
+        ``cv_table`` (candidates x [family, param 1, param 2, rmse, median, p95 mm]),
+        ``fresh_joint_angles``/``fresh_error_mm`` (the scoring poses and errors).
+        metrics: the chosen family, CV figures, fresh-pose errors, Jacobian check.
+    """
+    settings = config.forward_model
+    joint_angles, hand_m = babble.arrays["joint_angles"], babble.arrays["hand_position"]
+    lower, upper = babble_ranges_rad(config.babble, arm_joints(config.world.arm))
+    scaling = Scaling.fit_range(lower, upper)
+    rng = generator(config.run.seed, "train-reach")
+    start = time.perf_counter()
+    candidates = model_selection.select(joint_angles, hand_m, scaling, settings, rng)
+    best = candidates[0]
+    model = best.build(settings.mlp_restarts).fit(joint_angles, hand_m, scaling, rng)
+    train_s = time.perf_counter() - start
+    progress(1, 3)
+
+    fresh, truth, in_view = fresh_poses(config, settings.fresh_poses, lower, upper, rng)
+    fresh_error_mm = np.linalg.norm(model.predict(fresh) - truth, axis=1) * 1000
+    progress(2, 3)
+    relative = []
+    for pose in rng.uniform(lower, upper, size=(settings.jacobian_poses, len(lower))):
+        numeric = finite_difference_jacobian(model, pose)
+        relative.append(np.linalg.norm(model.jacobian(pose) - numeric) / np.linalg.norm(numeric))
+    progress(3, 3)
+
+    best_of = {family: next(c for c in candidates if c.family == family) for family in ("rbf", "mlp")}
+    metrics = {
+        "model_family": best.family,
+        "model_params": {"rbf": {"width": best.first, "ridge": best.second},
+                         "mlp": {"hidden": int(best.first), "l2": best.second}}[best.family],
+        "cv_rmse_mm": best.cv_rmse_mm,
+        "cv_rmse_mm_rbf": best_of["rbf"].cv_rmse_mm,
+        "cv_rmse_mm_mlp": best_of["mlp"].cv_rmse_mm,
+        "cv_median_mm_rbf": best_of["rbf"].cv_median_mm,
+        "cv_median_mm_mlp": best_of["mlp"].cv_median_mm,
+        "fk_error_mm_median": float(np.median(fresh_error_mm)),
+        "fk_error_mm_p95": float(np.percentile(fresh_error_mm, 95)),
+        # Where babbling could have seen the hand (inside both eyes' images) vs elsewhere.
+        "fk_error_mm_median_in_view": float(np.median(fresh_error_mm[in_view])),
+        "fk_error_mm_median_out_of_view": float(np.median(fresh_error_mm[~in_view]))
+        if (~in_view).any() else None,
+        "fresh_in_view_rate": float(in_view.mean()),
+        "jacobian_rel_error": float(np.max(relative)),
+        "train_samples": len(joint_angles),
+        "train_s": train_s,
+    }
+    arrays = {f"model_{key}": value for key, value in model.to_arrays().items()}
+    arrays.update({"joint_lower_rad": lower, "joint_upper_rad": upper,
+                   "cv_table": model_selection.table(candidates),
+                   "fresh_joint_angles": fresh, "fresh_error_mm": fresh_error_mm,
+                   "fresh_in_view": in_view})
+    return arrays, metrics
+
+
+def fresh_poses(config: Config, count: int, lower: np.ndarray, upper: np.ndarray,
+                rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``count`` random collision-free poses in the babbling range, their true hand positions,
+    and whether the hand centre falls inside both eyes' images from the babbling gaze."""
+    poses, hands = [], []
+    with Scene(config.world) as scene:
+        scene.set_gaze(config.babble.gaze)
+        cameras = [scene.eye_view(side).camera for side in ("left", "right")]
+        while len(poses) < count:
+            pose = scene.set_arm(rng.uniform(lower, upper))
+            if scene.arm_collides():
+                continue
+            poses.append(pose)
+            hands.append(scene.true_hand_position())
+    hands = np.array(hands)
+    in_view = np.ones(len(hands), dtype=bool)
+    for camera in cameras:
+        uv, depth = camera.project(hands)
+        inside = np.all((uv >= 0) & (uv <= [camera.width_px - 1, camera.height_px - 1]), axis=1)
+        in_view &= (depth > 0) & inside
+    return np.array(poses), hands, in_view

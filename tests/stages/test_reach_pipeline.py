@@ -1,0 +1,92 @@
+"""babble -> train-reach -> point -> reach-curve on configs/ci.yaml, through the CLI."""
+
+import os
+
+import numpy as np
+import pytest
+
+from jattn.artifacts import load_artifact
+from jattn.cli import main
+from jattn.stages import point, train_reach
+from tests.conftest import CI_CONFIG
+
+CI = ["--config", str(CI_CONFIG), "--quiet"]
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("pipeline")
+    before = os.getcwd()
+    os.chdir(folder)
+    try:
+        for stage in ("babble", "train-reach", "point", "reach-curve"):
+            assert main([stage, *CI]) == 0, stage
+        yield folder / "runs" / "ci"
+    finally:
+        os.chdir(before)
+
+
+def test_forward_model_artifact(run_dir):
+    model = load_artifact(run_dir, "reach_model", train_reach.SCHEMA)
+    metrics = model.metrics
+    assert metrics["model_family"] in {"rbf", "mlp"}
+    assert metrics["jacobian_rel_error"] <= 1e-4
+    table = model.arrays["cv_table"]
+    assert table[0, 3] == table[:, 3].min()  # the chosen candidate has the lowest CV error
+    assert metrics["cv_rmse_mm"] == pytest.approx(table[0, 3])
+
+
+def test_pointing_artifact_and_figures(run_dir):
+    result = load_artifact(run_dir, "pointing", point.SCHEMA)
+    arrays, metrics = result.arrays, result.metrics
+    starts = arrays["trajectory_start"]
+    assert starts[-1] == len(arrays["trajectory_joint_angles"]) == len(arrays["trajectory_seen"])
+    assert set(np.unique(arrays["kind"])) == {point.REACHABLE, point.TOY, point.FAR}
+    far = arrays["kind"] != point.REACHABLE
+    assert metrics["elbow_cut_rate_far"] == pytest.approx(np.mean(arrays["elbow_cut_tick"][far] >= 0))
+    assert 0.0 <= metrics["pointing_toy_accuracy"] <= 1.0
+    for name in ("LL", "M", "RR", "L", "R", "B"):
+        assert (run_dir / "figures" / f"fig2_{name}.png").is_file()
+    assert (run_dir / "figures" / "fig2.png").is_file()
+
+
+def test_reach_curve(run_dir):
+    curve = load_artifact(run_dir, "reach_curve", "jattn.reach_curve/1")
+    assert curve.arrays["fk_error_mm_median"].shape == (1, 2)
+    assert (run_dir / "figures" / "reach_curve.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_point_at_a_given_target(run_dir, capsys):
+    os.chdir(run_dir.parent.parent)
+    assert main(["point", "--config", str(CI_CONFIG), "--target", "0.1,0.2,0.6"]) == 0
+    out = capsys.readouterr().out
+    assert "target [0.1, 0.2, 0.6]: visual feedback" in out and "elbow cut yes" in out
+
+
+@pytest.mark.parametrize("text", ["nan,0,0.5", "0.1,0.2", "a,b,c", "inf,0,0"])
+def test_bad_target_exits_2_and_writes_nothing(run_dir, capsys, text):
+    os.chdir(run_dir.parent.parent)
+    before = (run_dir / "pointing.npz").stat().st_mtime_ns
+    assert main(["point", *CI, "--target", text]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: --target")
+    assert (run_dir / "pointing.npz").stat().st_mtime_ns == before
+
+
+def test_stages_refuse_missing_and_stale_inputs(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["train-reach", *CI]) == 2
+    assert "babble.npz not found; run `jattn babble` first" in capsys.readouterr().err
+    assert main(["point", *CI]) == 2
+    assert "reach_model.npz not found; run `jattn train-reach` first" in capsys.readouterr().err
+    assert main(["babble", *CI, "--samples", "12"]) == 0
+    assert main(["train-reach", *CI]) == 0
+    assert main(["babble", *CI, "--samples", "12", "--seed", "99"]) == 0  # babble changed
+    capsys.readouterr()
+    assert main(["point", *CI]) == 2
+    err = capsys.readouterr().err
+    assert "reach_model.npz is stale: babble.npz changed" in err and "jattn train-reach" in err
+    assert not (tmp_path / "runs" / "ci" / "pointing.npz").exists()
+    # A model learned in another world (here: a higher table) is refused too.
+    assert main(["train-reach", *CI, "--set", "world.table.top_y_m=0.3"]) == 2
+    assert "another `world` config section" in capsys.readouterr().err
