@@ -50,8 +50,9 @@ test: $(INSTALLED)
 lint: $(INSTALLED)
 	$(BIN)/ruff check jattn tests benchmarks
 
-bench: $(INSTALLED)
-	$(BIN)/python benchmarks/bench_perception.py
+bench: $(INSTALLED) $(RUNDIR)/reach_model.npz
+	$(BIN)/python benchmarks/bench_perception.py --config $(CONFIG)
+	$(BIN)/python benchmarks/bench_reach.py --config $(CONFIG) --run $(RUN)
 
 clean:
 	rm -rf runs/$(RUN)

@@ -53,7 +53,7 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
     """
     settings, world = config.babble, config.world
     rng = generator(config.run.seed, "babble")
-    angles, perceived, truth, attempts = [], [], [], []
+    angles, perceived, truth, attempts, partial = [], [], [], [], []
     unseen = dict.fromkeys(REASONS, 0)
     collisions = frames = 0
     start = time.perf_counter()
@@ -75,6 +75,7 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
                 perceived.append(sighting.position)
                 truth.append(scene.true_hand_position())
                 attempts.append(attempt)
+                partial.append(sighting.partial)
                 break
             else:
                 raise InputError(
@@ -83,7 +84,7 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
                     "babble.max_attempts_per_sample")
             progress(index + 1, settings.samples)
     elapsed = time.perf_counter() - start
-    perceived_m, truth_m = np.array(perceived), np.array(truth)
+    perceived_m, truth_m, partial = np.array(perceived), np.array(truth), np.array(partial, dtype=bool)
     error_mm = np.linalg.norm(perceived_m - truth_m, axis=1) * 1000
     unseen_total = sum(unseen.values())
     metrics = {
@@ -92,6 +93,9 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
         "hand_error_mm_p95": float(np.percentile(error_mm, 95)),
         "hand_error_mm_max": float(error_mm.max()),
         "unseen_rate": unseen_total / frames,
+        "partial_rate": float(np.mean(partial)),  # kept samples located from the visible rim
+        "hand_error_mm_median_partial": float(np.median(error_mm[partial])) if any(partial) else None,
+        "hand_error_mm_max_partial": float(np.max(error_mm[partial])) if any(partial) else None,
         "collision_rate": collisions / (collisions + frames),
         "stereo_frames": frames,
         "unseen_by_reason": unseen,
@@ -102,5 +106,6 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
         "hand_position": perceived_m,
         "true_hand_position": truth_m,
         "attempts": np.array(attempts, dtype=np.int64),
+        "located_from_rim": np.array(partial, dtype=bool),
     }
     return arrays, metrics

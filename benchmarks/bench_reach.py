@@ -1,0 +1,67 @@
+"""Speed of the learned reaching controller against PyBullet's IK (not a test).
+
+    .venv/bin/python benchmarks/bench_reach.py [--config configs/default.yaml] [--run default]
+
+Needs runs/<run>/reach_model.npz (``jattn train-reach``). Times, over the same
+reachable targets: a model-only reach (no rendering), a reach with visual
+feedback (two renders and perception per 10 Hz tick), one Jacobian, and one
+``calculateInverseKinematics`` solve on the true kinematics.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+from jattn.artifacts import load_artifact
+from jattn.config import GazeConfig, load_config
+from jattn.learning.forward_model import model_from_arrays
+from jattn.learning.reaching import reach
+from jattn.seeding import generator
+from jattn.stages import point, train_reach
+from jattn.world.gaze import look_at
+from jattn.world.scene import Scene
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--config", type=Path, default=Path("configs/default.yaml"))
+    parser.add_argument("--run", default="default")
+    parser.add_argument("--targets", type=int, default=20)
+    args = parser.parse_args()
+    config = load_config(args.config)
+    artifact = load_artifact(Path("runs") / args.run, "reach_model", train_reach.SCHEMA)
+    model = model_from_arrays(artifact.arrays)
+    lower, upper = artifact.arrays["joint_lower_rad"], artifact.arrays["joint_upper_rad"]
+    start = np.radians(config.point.start_deg)
+    rng = generator(0, "bench-reach")
+    times = {"model-only reach": [], "visual-feedback reach": [], "jacobian": [], "pybullet ik": []}
+    ticks = {"model-only reach": [], "visual-feedback reach": []}
+    with Scene(config.world) as scene:
+        targets = point.reachable_targets(scene, args.targets, lower, upper, rng)
+        for target in targets:
+            look_at(scene, target, GazeConfig(eye_pitch_deg=config.point.eye_pitch_deg))
+            for name, move in (("model-only reach", point.blind(scene)),
+                               ("visual-feedback reach", point.seeing(scene))):
+                began = time.perf_counter()
+                result = reach(model, target, start, lower, upper, move, config.point.controller)
+                times[name].append(time.perf_counter() - began)
+                ticks[name].append(result.ticks)
+            began = time.perf_counter()
+            for _ in range(100):
+                model.jacobian(start)
+            times["jacobian"].append((time.perf_counter() - began) / 100)
+            began = time.perf_counter()
+            scene.ik_peer(target, config.point.ik_iterations)
+            times["pybullet ik"].append(time.perf_counter() - began)
+    print(f"{args.targets} reachable targets, model {artifact.metrics['model_family']}")
+    for name, values in times.items():
+        extra = f", {np.median(ticks[name]):.0f} ticks" if name in ticks else ""
+        print(f"{name}: {np.median(values) * 1000:.2f} ms median{extra}")
+
+
+if __name__ == "__main__":
+    main()
