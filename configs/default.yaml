@@ -92,6 +92,7 @@ point:
     extension_tolerance_rad: 0.21  # elbow within 12 deg of straight is "extended"
   start_deg: [20.0, 10.0, 0.0, 60.0, 0.0, 0.0]  # arm resting, bent, in front of the body
   eye_pitch_deg: 10.0         # eyes pitched down while the neck foveates the target
+  table_gaze: {neck_pitch_deg: 30.0}  # the first look at the table, to find the toys
   reachable_targets: 30
   far_targets: 20
   far_distance_m: [0.45, 0.9]  # from the shoulder; the arm reaches ~0.3 m

@@ -155,6 +155,7 @@ class PointConfig:
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     start_deg: tuple[float, ...] = _range(length=6, default=(20.0, 10.0, 0.0, 60.0, 0.0, 0.0))
     eye_pitch_deg: float = _range(ge=-30, le=30, default=10.0)
+    table_gaze: GazeConfig = field(default_factory=lambda: GazeConfig(neck_pitch_deg=30.0))
     reachable_targets: int = _range(ge=1, le=10_000, default=30)
     far_targets: int = _range(ge=0, le=10_000, default=20)
     far_distance_m: tuple[float, ...] = _range(gt=0, length=2, default=(0.45, 0.9))

@@ -21,11 +21,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from jattn.artifacts import Artifact
-from jattn.config import Config, GazeConfig
+from jattn.config import Config, GazeConfig, ToyConfig
+from jattn.errors import InputError
 from jattn.learning.forward_model import model_from_arrays
 from jattn.learning.reaching import TICK_S, reach
 from jattn.perception.blobs import hue_of, to_hsv
-from jattn.perception.locate import locate_ball
+from jattn.perception.locate import Sighting, locate_ball
 from jattn.progress import Progress, no_progress
 from jattn.seeding import generator
 from jattn.world.gaze import look_at
@@ -121,27 +122,22 @@ def perceive_toys(scene: Scene, config: Config, base_gaze: GazeConfig) -> list[n
     Raises:
         InputError: a toy that Nico cannot see (a config problem: toys off the table or hidden).
     """
-    from jattn.errors import InputError
-
     positions = []
     for name, toy in config.world.toys.items():
-        hue = hue_of(toy.rgb)
-        sighting = None
-        for gaze in (config.render.gaze, None):
-            if gaze is None:  # foveate the first estimate and look again
-                look_at(scene, sighting.position, base_gaze)
-            else:
-                scene.set_gaze(gaze)
-            images, cameras = scene.render_eyes()
-            found = locate_ball((to_hsv(images[0]), to_hsv(images[1])), cameras, hue, toy.radius_m)
-            if not found.seen:
-                if sighting is None:
-                    raise InputError(f"world.toys.{name}: Nico cannot see this toy ({found.reason}) "
-                                     "when looking at the table (render.gaze); move it")
-                break
-            sighting = found
-        positions.append(sighting.position)
+        scene.set_gaze(config.point.table_gaze)
+        first = _look_for(scene, toy)
+        if not first.seen:
+            raise InputError(f"world.toys.{name}: Nico cannot see this toy ({first.reason}) when "
+                             "looking at the table (point.table_gaze); move it")
+        look_at(scene, first.position, base_gaze)
+        second = _look_for(scene, toy)
+        positions.append((second if second.seen else first).position)
     return positions
+
+
+def _look_for(scene: Scene, toy: ToyConfig) -> Sighting:
+    images, cameras = scene.render_eyes()
+    return locate_ball((to_hsv(images[0]), to_hsv(images[1])), cameras, hue_of(toy.rgb), toy.radius_m)
 
 
 def reachable_targets(scene: Scene, count: int, lower: np.ndarray, upper: np.ndarray,
