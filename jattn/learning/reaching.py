@@ -92,25 +92,26 @@ def reach(model: ForwardModel, target_m: np.ndarray, start_rad: np.ndarray, lowe
     active = np.ones(len(theta), dtype=bool)
     trajectory, estimates, seen_flags, distances = [], [], [], []
     cut_tick, converged = -1, False
-    for tick in range(settings.max_ticks + 1):
-        perceived = move(theta)
-        hand = perceived if perceived is not None else model.predict(theta)[0]
-        error = np.asarray(target_m) - hand
-        trajectory.append(theta.copy())
+
+    def tick_at(pose: np.ndarray) -> np.ndarray:
+        """Move there, estimate the hand (eyes, else model), record the tick; returns O - EE."""
+        perceived = move(pose)
+        hand = perceived if perceived is not None else model.predict(pose)[0]
+        trajectory.append(pose.copy())
         estimates.append(hand)
         seen_flags.append(perceived is not None)
-        distances.append(float(np.linalg.norm(error)))
+        distances.append(float(np.linalg.norm(np.asarray(target_m) - hand)))
+        return np.asarray(target_m) - hand
+
+    for tick in range(settings.max_ticks + 1):
+        error = tick_at(theta)
         if distances[-1] < settings.tolerance_m:
             converged = True
             break
         if cut_tick >= 0 and _at_rest(trajectory, cut_tick, settings):
             # The pointing arm has come to rest on the line to the target, perhaps oscillating
             # about it (paper III-A); the one smoothing step: settle at the last window's mean.
-            theta = np.mean(trajectory[-settings.stall_ticks:], axis=0)
-            perceived = move(theta)
-            trajectory.append(theta.copy())
-            estimates.append(perceived if perceived is not None else model.predict(theta)[0])
-            seen_flags.append(perceived is not None)
+            tick_at(np.mean(trajectory[-settings.stall_ticks:], axis=0))
             converged = True
             break
         if tick == settings.max_ticks:
