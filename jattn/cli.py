@@ -42,6 +42,19 @@ def _load(config: Path, overrides: list[str] | None, seed: int | None, run: str 
     return load_config(config, overrides=overrides, seed=seed, run=run)
 
 
+def _save(cfg, stage, name: str, arrays: dict, metrics: dict, quiet: bool,
+          upstream: tuple[str, ...] = ()) -> Path:
+    """Write a stage's artifact (its schema, sections and upstream digests) and say so."""
+    from jattn.artifacts import write_artifact
+
+    run_dir = RUNS / cfg.run.name
+    path = write_artifact(run_dir, name, arrays, schema=stage.SCHEMA, seed=cfg.run.seed,
+                          config=cfg.section(*stage.SECTIONS), metrics=metrics,
+                          inputs={item: run_dir / f"{item}.npz" for item in upstream})
+    _summary(quiet, path, metrics)
+    return path
+
+
 def _summary(quiet: bool, path: Path, metrics: dict) -> None:
     if quiet:
         return
@@ -60,14 +73,11 @@ def babble(
     """Motor babbling: random arm poses, the hand located by stereo vision."""
     overrides = list(set_ or []) + ([f"babble.samples={samples}"] if samples is not None else [])
     cfg = _load(config, overrides, seed, run)
-    from jattn.artifacts import write_artifact
     from jattn.progress import progress_bar
     from jattn.stages import babble as stage
 
     arrays, metrics = stage.run(cfg, progress_bar("babble", quiet))
-    path = write_artifact(RUNS / cfg.run.name, "babble", arrays, schema=stage.SCHEMA,
-                          seed=cfg.run.seed, config=cfg.section(*stage.SECTIONS), metrics=metrics)
-    _summary(quiet, path, metrics)
+    _save(cfg, stage, "babble", arrays, metrics, quiet)
 
 
 @app.command("train-reach")
@@ -77,18 +87,14 @@ def train_reach(
 ) -> None:
     """Learn the arm's forward model from babbling (network chosen by cross-validation)."""
     cfg = _load(config, set_, seed, run)
-    from jattn.artifacts import load_artifact, write_artifact
+    from jattn.artifacts import load_artifact
     from jattn.progress import progress_bar
     from jattn.stages import babble as upstream
     from jattn.stages import train_reach as stage
 
-    run_dir = RUNS / cfg.run.name
-    babble_data = load_artifact(run_dir, "babble", upstream.SCHEMA, cfg.section("world"))
+    babble_data = load_artifact(RUNS / cfg.run.name, "babble", upstream.SCHEMA, cfg.section("world"))
     arrays, metrics = stage.run(cfg, babble_data, progress_bar("train-reach", quiet))
-    path = write_artifact(run_dir, "reach_model", arrays, schema=stage.SCHEMA, seed=cfg.run.seed,
-                          config=cfg.section(*stage.SECTIONS), metrics=metrics,
-                          inputs={"babble": run_dir / "babble.npz"})
-    _summary(quiet, path, metrics)
+    _save(cfg, stage, "reach_model", arrays, metrics, quiet, upstream=("babble",))
 
 
 @app.command()
@@ -101,7 +107,7 @@ def point(
     """Reach for targets in reach, point at the toys and at targets beyond reach; Fig. 2."""
     extra_targets = [_parse_point("--target", text) for text in target or []]
     cfg = _load(config, set_, seed, run)
-    from jattn.artifacts import load_artifact, write_artifact
+    from jattn.artifacts import load_artifact
     from jattn.figures import fig2
     from jattn.progress import progress_bar
     from jattn.stages import point as stage
@@ -110,11 +116,8 @@ def point(
     run_dir = RUNS / cfg.run.name
     model = load_artifact(run_dir, "reach_model", upstream.SCHEMA, cfg.section("world"))
     arrays, metrics = stage.run(cfg, model, progress_bar("point", quiet), extra_targets)
-    path = write_artifact(run_dir, "pointing", arrays, schema=stage.SCHEMA, seed=cfg.run.seed,
-                          config=cfg.section(*stage.SECTIONS), metrics=metrics,
-                          inputs={"reach_model": run_dir / "reach_model.npz"})
+    _save(cfg, stage, "pointing", arrays, metrics, quiet, upstream=("reach_model",))
     figures = fig2.render(cfg, load_artifact(run_dir, "pointing", stage.SCHEMA), run_dir / "figures")
-    _summary(quiet, path, metrics)
     if not quiet:
         for index in stage.given_targets(arrays):
             typer.echo(f"target {arrays['target_m'][index].round(3).tolist()}: "
@@ -132,18 +135,16 @@ def reach_curve(
 ) -> None:
     """Forward-model and reaching error against the babbling budget (figures/reach_curve.png)."""
     cfg = _load(config, set_, seed, run)
-    from jattn.artifacts import load_artifact, write_artifact
+    from jattn.artifacts import load_artifact
     from jattn.figures import reach_curve as figure
     from jattn.progress import progress_bar
     from jattn.stages import reach_curve as stage
 
     run_dir = RUNS / cfg.run.name
     arrays, metrics = stage.run(cfg, progress_bar("reach-curve", quiet))
-    path = write_artifact(run_dir, "reach_curve", arrays, schema=stage.SCHEMA, seed=cfg.run.seed,
-                          config=cfg.section(*stage.SECTIONS), metrics=metrics)
+    _save(cfg, stage, "reach_curve", arrays, metrics, quiet)
     plot = figure.render(load_artifact(run_dir, "reach_curve", stage.SCHEMA),
                          run_dir / "figures" / "reach_curve.png")
-    _summary(quiet, path, metrics)
     if not quiet:
         typer.echo(f"wrote {plot}")
 
