@@ -15,7 +15,7 @@ SOURCES := $(shell find jattn -name '*.py' 2>/dev/null) $(wildcard configs/*.yam
 
 .PHONY: all test figures lint bench clean venv
 
-all: $(RUNDIR)/pointing.npz $(RUNDIR)/reach_curve.npz figures
+all: $(RUNDIR)/headpose.npz $(RUNDIR)/reach_curve.npz figures
 
 venv: $(INSTALLED)
 
@@ -33,6 +33,10 @@ $(RUNDIR)/reach_model.npz: $(RUNDIR)/babble.npz $(SOURCES) $(INSTALLED)
 # Also writes figures/fig2*.png.
 $(RUNDIR)/pointing.npz: $(RUNDIR)/reach_model.npz $(SOURCES) $(INSTALLED)
 	$(JATTN) point $(COMMON)
+
+# Also writes figures/fig4.png and fig5.png.
+$(RUNDIR)/headpose.npz: $(RUNDIR)/pointing.npz $(RUNDIR)/reach_model.npz $(SOURCES) $(INSTALLED)
+	$(JATTN) collect-headpose $(COMMON)
 
 # Babbles on its own (up to curve.budgets' largest, per seed); also writes figures/reach_curve.png.
 $(RUNDIR)/reach_curve.npz: $(SOURCES) $(INSTALLED)

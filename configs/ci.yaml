@@ -25,6 +25,10 @@ curve:
   seeds: 1
   reach_targets: 2
 
+collect:
+  samples_per_subject: 4
+  mixed_test_samples: 5
+
 render:
   width_px: 320
   height_px: 240

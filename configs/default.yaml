@@ -103,6 +103,56 @@ curve:
   seeds: 3
   reach_targets: 10
 
+caregiver:
+  # An adult seated across the table (DESIGN §5): head ~1 m along Z, above Nico's eye level.
+  head_centre_m: [0.02, -0.22, 1.05]
+  # "A minimum amount of head movement" (paper IV-A): within 5 deg of the resting direction
+  # and staying there; ~4x the head tracker's rms error, so that tracking jitter barely
+  # moves the estimate (at 3 deg it leaned 0.14 s late, at 5 deg 0.06 s; measured).
+  rest_threshold_deg: 5.0
+  ambiguity_m: 0.03      # a second toy this much farther from the pointing ray: a coin flip
+  # When the head starts: after the arm starts (M, P), or after it stops (L) -- Fig. 4.
+  head_onset_s: {M: 0.3, P: 0.7, L: 0.3}
+  min_move_s: 0.4        # fastest head shift; 20-40 deg head movements take ~0.3-1 s
+  return_move_s: 0.7     # back to Nico's eyes
+  # The paper's five subjects. Delays: the five means average 2.08 s and, with the 0.52 s
+  # within-subject sd, pool to sd 0.67 s -- Fig. 5's distribution; the split between and
+  # within subjects is our assumption. M looks long, L looks back quickly (IV-A). head_share:
+  # the head's part of each gaze shift, from head movers (~0.85) to non-movers (~0.35)
+  # (Fuller 1992; Goossens & Van Opstal 1997); seats differ by a few cm.
+  subjects:
+    M: {style: M, delay_mean_s: 1.4, delay_sd_s: 0.52, head_share: 0.85, dwell_s: 3.0,
+        seat_offset_m: [0.03, 0.02, 0.0]}
+    P: {style: P, delay_mean_s: 2.2, delay_sd_s: 0.52, head_share: 0.6, dwell_s: 2.0,
+        seat_offset_m: [-0.04, -0.03, 0.05]}
+    L: {style: L, delay_mean_s: 2.7, delay_sd_s: 0.52, head_share: 0.35, dwell_s: 0.9,
+        seat_offset_m: [0.0, 0.04, -0.04]}
+    A: {style: P, delay_mean_s: 2.0, delay_sd_s: 0.52, head_share: 0.7, dwell_s: 2.2,
+        seat_offset_m: [0.05, -0.05, 0.03]}
+    S: {style: L, delay_mean_s: 2.1, delay_sd_s: 0.52, head_share: 0.5, dwell_s: 1.2,
+        seat_offset_m: [-0.05, 0.0, -0.02]}
+  population:
+    delay_mean_s: 2.08           # Fig. 5
+    delay_between_sd_s: 0.42     # sqrt(0.42^2 + 0.52^2) = 0.67, Fig. 5
+    delay_within_sd_s: 0.52
+    head_share_range: [0.3, 0.9]
+    dwell_range_s: [0.8, 3.0]
+    seat_jitter_m: [0.05, 0.04, 0.05]
+
+collect:
+  samples_per_subject: 100   # the paper trains on 100 (IV-B): 80/20 within a subject
+  mixed_test_samples: 100    # the independent mixed test set of Fig. 7
+  extra_subjects: 0
+  extraction: fixed          # or "learned": extract at the mean delay estimated from the data
+  extraction_delay_s: 2.0    # the paper: "after a 2 s delay"
+  start_jitter_deg: 4.0      # the arm does not retract to exactly the same rest every time
+  look_at_toy_s: 1.0
+  before_point_s: 0.5
+  hold_s: 2.0                # "The robot waits for two seconds and then retracts its arm"
+  retract_s: 1.0
+  after_point_s: 7.0
+  box_filter_frames: 20      # the paper's box filter
+
 render:
   # The caregiver's side of the table, above and to Nico's right (the viewpoint of Fig. 2).
   observer_eye_m: [0.35, -0.45, 1.1]

@@ -149,6 +149,39 @@ def reach_curve(
         typer.echo(f"wrote {plot}")
 
 
+@app.command("collect-headpose")
+def collect_headpose(
+    delay: Annotated[str | None, typer.Option(
+        "--delay", help="Extract the head pose this many s after the arm stops, or 'learned' "
+                        "[default: collect.extraction_delay_s].")] = None,
+    subjects: Annotated[str | None, typer.Option(
+        "--subjects", help="Comma-separated subject names [default: all of caregiver.subjects].")] = None,
+    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
+    seed: SeedOpt = None, verbose: VerboseOpt = False, quiet: QuietOpt = False,
+) -> None:
+    """Point for simulated caregivers, track their heads, measure the social delay; Figs 4-5."""
+    overrides = list(set_ or []) + _delay_overrides(delay)
+    only = [name.strip() for name in subjects.split(",") if name.strip()] if subjects else None
+    cfg = _load(config, overrides, seed, run)
+    from jattn.artifacts import load_artifact
+    from jattn.figures import social_delay as figures
+    from jattn.progress import progress_bar
+    from jattn.stages import collect_headpose as stage
+    from jattn.stages import point as upstream_point
+    from jattn.stages import train_reach as upstream_model
+
+    run_dir = RUNS / cfg.run.name
+    load_artifact(run_dir, "pointing", upstream_point.SCHEMA, cfg.section("world"))
+    model = load_artifact(run_dir, "reach_model", upstream_model.SCHEMA, cfg.section("world"))
+    arrays, metrics = stage.run(cfg, model, only, progress_bar("collect-headpose", quiet))
+    _save(cfg, stage, "headpose", arrays, metrics, quiet, upstream=("reach_model", "pointing"))
+    saved = load_artifact(run_dir, "headpose", stage.SCHEMA)
+    for plot in (figures.fig4(saved, run_dir / "figures" / "fig4.png", cfg.collect.box_filter_frames),
+                 figures.fig5(saved, run_dir / "figures" / "fig5.png")):
+        if not quiet:
+            typer.echo(f"wrote {plot}")
+
+
 @app.command()
 def render(
     config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None,
@@ -162,6 +195,21 @@ def render(
     if not quiet:
         for path in paths:
             typer.echo(f"wrote {path}")
+
+
+def _delay_overrides(delay: str | None) -> list[str]:
+    """``--delay 2.0`` / ``--delay learned`` as config overrides, refusing anything else."""
+    if delay is None:
+        return []
+    if delay.strip() == "learned":
+        return ["collect.extraction=learned"]
+    try:
+        seconds = float(delay)
+    except ValueError:
+        seconds = float("nan")
+    if not (seconds >= 0 and seconds < 20):
+        raise InputError(f"--delay {delay!r}: expected seconds in [0, 20) or 'learned'")
+    return ["collect.extraction=fixed", f"collect.extraction_delay_s={seconds}"]
 
 
 def _parse_point(flag: str, text: str) -> tuple[float, float, float]:

@@ -172,6 +172,61 @@ class CurveConfig:
 
 
 @dataclass(frozen=True)
+class SubjectConfig:
+    """One simulated caregiver (jattn/world/subjects.py says how each number is used)."""
+
+    style: Literal["M", "P", "L"]
+    delay_mean_s: float = _range(gt=0, lt=10)
+    delay_sd_s: float = _range(ge=0, lt=5)
+    head_share: float = _range(gt=0, le=1)
+    dwell_s: float = _range(gt=0, lt=10)
+    head_share_sd: float = _range(ge=0, lt=0.5, default=0.05)
+    seat_offset_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.0, 0.0))
+
+
+@dataclass(frozen=True)
+class PopulationConfig:
+    """Where generated subjects come from (``collect.extra_subjects``)."""
+
+    delay_mean_s: float = _range(gt=0, default=2.08)
+    delay_between_sd_s: float = _range(ge=0, default=0.42)
+    delay_within_sd_s: float = _range(ge=0, default=0.52)
+    head_share_range: tuple[float, ...] = _range(gt=0, le=1, length=2, default=(0.3, 0.9))
+    dwell_range_s: tuple[float, ...] = _range(gt=0, length=2, default=(0.8, 3.0))
+    seat_jitter_m: tuple[float, ...] = _range(ge=0, length=3, default=(0.05, 0.04, 0.05))
+
+
+@dataclass(frozen=True)
+class CaregiverConfig:
+    head_centre_m: tuple[float, ...] = _range(length=3, default=(0.02, -0.22, 1.05))
+    rest_threshold_deg: float = _range(gt=0, lt=20, default=5.0)
+    ambiguity_m: float = _range(ge=0, default=0.03)
+    head_onset_s: dict[str, float] = field(default_factory=lambda: {"M": 0.3, "P": 0.7, "L": 0.3})
+    min_move_s: float = _range(gt=0, default=0.4)
+    return_move_s: float = _range(gt=0, default=0.7)
+    subjects: dict[str, SubjectConfig] = field(default_factory=dict)
+    population: PopulationConfig = field(default_factory=PopulationConfig)
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    """``collect-headpose``: the active data collection of paper III-B."""
+
+    samples_per_subject: int = _range(ge=1, le=100_000, default=100)
+    mixed_test_samples: int = _range(ge=0, le=100_000, default=100)
+    extra_subjects: int = _range(ge=0, le=1000, default=0)
+    extraction: Literal["fixed", "learned"] = "fixed"
+    extraction_delay_s: float = _range(ge=0, lt=20, default=2.0)
+    start_jitter_deg: float = _range(ge=0, le=30, default=4.0)
+    look_at_toy_s: float = _range(gt=0, default=1.0)
+    before_point_s: float = _range(ge=0, default=0.5)
+    hold_s: float = _range(ge=0, default=2.0)
+    retract_s: float = _range(gt=0, default=1.0)
+    after_point_s: float = _range(gt=0, default=7.0)
+    box_filter_frames: int = _range(ge=1, le=200, default=20)
+
+
+@dataclass(frozen=True)
 class RenderConfig:
     """Scene renders: Nico's pose and an observer camera (robot-frame points, m)."""
 
@@ -195,6 +250,8 @@ class Config:
     forward_model: ForwardModelConfig = field(default_factory=ForwardModelConfig)
     point: PointConfig = field(default_factory=PointConfig)
     curve: CurveConfig = field(default_factory=CurveConfig)
+    caregiver: CaregiverConfig = field(default_factory=CaregiverConfig)
+    collect: CollectConfig = field(default_factory=CollectConfig)
     render: RenderConfig = field(default_factory=RenderConfig)
 
     def section(self, *names: str) -> dict[str, Any]:

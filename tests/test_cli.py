@@ -58,9 +58,9 @@ def test_babble_ranges_outside_the_limits_are_refused(capsys, in_tmp):
 def test_help_lists_only_built_stages(capsys):
     code, out, _ = _run(capsys, "--help")
     assert code == 0
-    for built in ("babble", "train-reach", "point", "reach-curve", "render"):
+    for built in ("babble", "train-reach", "point", "reach-curve", "collect-headpose", "render"):
         assert built in out
-    for unbuilt in ("collect-headpose", "train-rbfn", "evaluate"):
+    for unbuilt in ("train-rbfn", "evaluate"):
         assert unbuilt not in out
 
 

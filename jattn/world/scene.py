@@ -20,6 +20,7 @@ from jattn.perception.blobs import hue_of, to_hsv
 from jattn.perception.camera import PinholeCamera
 from jattn.perception.locate import Sighting, locate_ball
 from jattn.world.bullet import connect_direct
+from jattn.world.caregiver import CaregiverBody
 from jattn.world.nico import model as nico
 
 TABLE_THICKNESS_M = 0.03
@@ -105,6 +106,11 @@ class Scene:
             self._p.resetJointState(self.robot, self._joints[spec.name], angle,
                                     physicsClientId=self._client)
 
+    def add_caregiver(self, head_centre_m: np.ndarray) -> CaregiverBody:
+        """Seat the caregiver across the table (only the joint-attention phase has one)."""
+        self.caregiver = CaregiverBody(self._p, self._client, head_centre_m)
+        return self.caregiver
+
     def move_toy(self, name: str, position_m: np.ndarray) -> None:
         """Put a toy's centre at a robot-frame position (m)."""
         self._p.resetBasePositionAndOrientation(self.toys[name], robot_to_world(position_m).tolist(),
@@ -144,6 +150,26 @@ class Scene:
             flags=p.ER_NO_SEGMENTATION_MASK, physicsClientId=self._client, **LIGHT,
         )
         return np.asarray(rgba, dtype=np.uint8).reshape(height_px, width_px, 4)[:, :, :3].copy()
+
+    def window_view(self, side: str, corner_uv: tuple[int, int], size_px: tuple[int, int]) -> EyeView:
+        """The part of an eye's image with top-left pixel ``corner_uv`` and ``size_px`` (w, h).
+
+        An off-axis projection renders just that window, pixel for pixel what cropping the
+        full image would give, at a fraction of the cost (for tracking a face at 10 Hz).
+        """
+        full = self.eye_view(side)
+        cam = self.config.camera
+        (u0, v0), (w, h) = corner_uv, size_px
+        scale_x, scale_y = w / cam.width_px, h / cam.height_px
+        centre_x = 2 * u0 / cam.width_px - 1 + scale_x
+        centre_y = 1 - 2 * v0 / cam.height_px - scale_y
+        projection = full.projection_gl.copy()
+        projection[0, 0] /= scale_x
+        projection[0, 2] = (projection[0, 2] + centre_x) / scale_x
+        projection[1, 1] /= scale_y
+        projection[1, 2] = (projection[1, 2] + centre_y) / scale_y
+        camera = PinholeCamera.from_gl(full.view_gl, projection, w, h, world_from_robot_matrix())
+        return EyeView(view_gl=full.view_gl, projection_gl=projection, camera=camera)
 
     def render_eyes(self) -> tuple[tuple[np.ndarray, np.ndarray], tuple[PinholeCamera, PinholeCamera]]:
         """Both eyes' images and camera models, (left, right)."""

@@ -1,13 +1,14 @@
-"""babble -> train-reach -> point -> reach-curve on configs/ci.yaml, through the CLI."""
+"""babble -> train-reach -> point -> reach-curve -> collect-headpose on configs/ci.yaml, via the CLI."""
 
 import os
+import shutil
 
 import numpy as np
 import pytest
 
 from jattn.artifacts import load_artifact
 from jattn.cli import main
-from jattn.stages import point, train_reach
+from jattn.stages import collect_headpose, point, train_reach
 from tests.conftest import CI_CONFIG
 
 CI = ["--config", str(CI_CONFIG), "--quiet"]
@@ -19,7 +20,7 @@ def run_dir(tmp_path_factory):
     before = os.getcwd()
     os.chdir(folder)
     try:
-        for stage in ("babble", "train-reach", "point", "reach-curve"):
+        for stage in ("babble", "train-reach", "point", "reach-curve", "collect-headpose"):
             assert main([stage, *CI]) == 0, stage
         yield folder / "runs" / "ci"
     finally:
@@ -58,7 +59,8 @@ def test_reach_curve(run_dir):
 
 def test_point_at_a_given_target(run_dir, capsys):
     os.chdir(run_dir.parent.parent)
-    assert main(["point", "--config", str(CI_CONFIG), "--target", "0.1,0.2,0.6"]) == 0
+    shutil.copytree(run_dir, run_dir.parent / "given")  # leave the shared run's artifacts be
+    assert main(["point", "--config", str(CI_CONFIG), "--run", "given", "--target", "0.1,0.2,0.6"]) == 0
     out = capsys.readouterr().out
     assert "target [0.1, 0.2, 0.6]: visual feedback" in out and "elbow cut yes" in out
 
@@ -90,3 +92,41 @@ def test_stages_refuse_missing_and_stale_inputs(tmp_path, capsys, monkeypatch):
     # A model learned in another world (here: a higher table) is refused too.
     assert main(["train-reach", *CI, "--set", "world.table.top_y_m=0.3"]) == 2
     assert "another `world` config section" in capsys.readouterr().err
+
+
+def test_headpose_artifact_and_figures(run_dir):
+    result = load_artifact(run_dir, "headpose", collect_headpose.SCHEMA)
+    arrays, metrics = result.arrays, result.metrics
+    episodes = len(arrays["subject"])
+    assert episodes == 5 * 4 + 5  # 4 per subject + the 5-sample mixed test set, 5 subjects
+    assert np.bincount(arrays["split"]).tolist() == [20, 5]
+    valid = arrays["sample_valid"]
+    np.testing.assert_allclose(np.linalg.norm(arrays["head_pose"][valid], axis=1), 1.0, atol=1e-9)
+    assert metrics["samples"] == int(valid.sum())
+    assert metrics["headpose_error_deg_rms"] < 3.0
+    starts = arrays["frame_start"]
+    assert starts[-1] == len(arrays["times_s"]) == len(arrays["tracked_head_pose"])
+    noise = np.mean(arrays["intended_toy"][valid] != arrays["attended_toy"][valid])
+    assert metrics["label_noise_rate"] == pytest.approx(noise)
+    for name in ("fig4.png", "fig5.png"):
+        assert (run_dir / "figures" / name).read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize(("args", "expect"), [
+    (["--subjects", "M,Zed"], "--subjects: unknown subject 'Zed'"),
+    (["--delay", "-1"], "--delay '-1'"),
+    (["--delay", "soon"], "--delay 'soon'"),
+])
+def test_collect_headpose_bad_input(run_dir, capsys, args, expect):
+    os.chdir(run_dir.parent.parent)
+    before = (run_dir / "headpose.npz").stat().st_mtime_ns
+    assert main(["collect-headpose", *CI, *args]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and expect in err[0]
+    assert (run_dir / "headpose.npz").stat().st_mtime_ns == before
+
+
+def test_collect_headpose_needs_the_pointing_artifact(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["collect-headpose", *CI]) == 2
+    assert "pointing.npz not found; run `jattn point` first" in capsys.readouterr().err

@@ -1,0 +1,88 @@
+"""Tracking the caregiver's head pose from Nico's left eye (the role Watson played in the paper).
+
+Each frame, the window of the left peripheral image around the caregiver's face
+is rendered (pixel for pixel the crop of the full image), the five headset
+markers are found by colour, and ``cv2.solvePnP`` fits the known marker layout
+(``world/caregiver.MARKERS_H``) to the sub-pixel centres of those seen whole
+(at least four of the five). The output is Watson's: the direction the face
+points, a unit 3-vector in the robot frame. A frame with fewer than four markers
+seen whole, a marker doubled, or a fit that does not explain the markers to
+within ``MAX_REPROJECTION_PX`` is reported as missing -- never as a pose.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from jattn.perception.blobs import find_blobs, hue_of, to_hsv
+from jattn.perception.camera import PinholeCamera
+from jattn.perception.locate import RENDERED_SPHERE_AREA_FACTOR, ball_centre_pixel
+from jattn.world.caregiver import MARKER_RADIUS_M, MARKERS_H
+
+WINDOW_PX = 48  # at 1 m the head and headset span ~35 px of the 320x240 peripheral image
+MAX_REPROJECTION_PX = 0.8
+# A marker whose blob is this much smaller than a whole one is partly hidden (by another
+# marker, as the head turns): its centroid would pull the fit, so it is left out.
+MIN_MARKER_AREA_RATIO = 0.8
+MIN_MARKERS = 4
+
+_MODEL_H = np.array([offset for offset, _ in MARKERS_H.values()], dtype=np.float64)
+_HUES = [hue_of(rgb) for _, rgb in MARKERS_H.values()]
+
+
+@dataclass(frozen=True)
+class HeadPose:
+    """One frame's estimate: the face direction (robot frame) or why there is none."""
+
+    direction: np.ndarray | None
+    reason: str | None = None
+    reprojection_px: float = float("nan")
+
+    @property
+    def found(self) -> bool:
+        return self.direction is not None
+
+
+def estimate_head_pose(image_rgb: np.ndarray, camera: PinholeCamera, distance_m: float) -> HeadPose:
+    """Head pose from one image (or window) and its camera model.
+
+    Args:
+        image_rgb: the image, (H, W, 3) uint8.
+        camera: its camera model (robot frame extrinsics).
+        distance_m: rough distance to the head, for the markers' perspective correction.
+    """
+    hsv = to_hsv(image_rgb)
+    points, used = [], []
+    rho = float(np.arcsin(MARKER_RADIUS_M / distance_m))
+    focal = float(np.sqrt(camera.K[0, 0] * camera.K[1, 1]))
+    whole_area_px = np.pi * (focal * np.tan(rho)) ** 2 * RENDERED_SPHERE_AREA_FACTOR
+    for index, hue in enumerate(_HUES):
+        blobs = find_blobs(hsv, hue)
+        if len(blobs) > 1:
+            return HeadPose(None, "marker ambiguous")
+        if not blobs or blobs[0].area_px < MIN_MARKER_AREA_RATIO * whole_area_px:
+            continue
+        if blobs[0].touches_border:
+            return HeadPose(None, "face at the window border")
+        points.append(ball_centre_pixel(camera, blobs[0].centroid_uv, rho))
+        used.append(index)
+    if len(used) < MIN_MARKERS:
+        return HeadPose(None, "marker missing")
+    model, image_points = _MODEL_H[used], np.array(points, dtype=np.float64)
+    ok, rvec, tvec = cv2.solvePnP(model, image_points, camera.K, None, flags=cv2.SOLVEPNP_SQPNP)
+    if not ok:
+        return HeadPose(None, "no pose fits")
+    rvec, tvec = cv2.solvePnPRefineLM(model, image_points, camera.K, None, rvec, tvec)
+    projected, _ = cv2.projectPoints(model, rvec, tvec, camera.K, None)
+    error = float(np.sqrt(np.mean(np.sum((projected.reshape(-1, 2) - image_points) ** 2, axis=1))))
+    if not error <= MAX_REPROJECTION_PX:
+        return HeadPose(None, "implausible fit", error)
+    rotation, _ = cv2.Rodrigues(rvec)
+    forward_camera = rotation[:, 2]
+    direction = camera.R.T @ forward_camera
+    if direction[2] >= 0:  # a face turned away from Nico cannot show all five markers
+        return HeadPose(None, "implausible fit", error)
+    return HeadPose(direction / np.linalg.norm(direction), None, error)

@@ -1,0 +1,258 @@
+"""``collect-headpose``: Nico points at toys and records where the caregiver's head turns (III-B).
+
+Per episode, as in the paper: Nico looks at the caregiver, looks down at a toy and
+records its position (stereo vision), looks back, points with the trained model
+and no visual feedback (signalling start, arm stopped, and -- after ``hold_s`` --
+retract), while tracking the caregiver's head at 10 Hz (``perception/headpose``).
+One sample per point: the head pose ``extraction_delay_s`` after the arm stops
+(or, with ``extraction: learned``, the mean delay estimated from the data), paired
+with the recorded toy position. What the person really looked at is kept beside
+it for scoring only. The toys do not move, so each is located once (looking at
+the table, then foveated) and that record reused.
+
+Episodes: ``samples_per_subject`` per subject (set 0) plus ``mixed_test_samples``
+spread evenly over the subjects (set 1, the independent mixed test set).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from jattn.artifacts import Artifact
+from jattn.config import CaregiverConfig, Config, GazeConfig, SubjectConfig
+from jattn.errors import InputError
+from jattn.learning.forward_model import model_from_arrays
+from jattn.learning.reaching import TICK_S, reach
+from jattn.learning.social_delay import angle_deg, estimate_delay
+from jattn.perception.headpose import WINDOW_PX, estimate_head_pose
+from jattn.progress import Progress, no_progress
+from jattn.seeding import generator
+from jattn.stages.point import blind, perceive_toys
+from jattn.world import subjects as behaviour
+from jattn.world.gaze import look_at
+from jattn.world.scene import Scene
+
+SCHEMA = "jattn.headpose/1"
+SECTIONS = ("run", "world", "point", "caregiver", "collect")
+
+
+@dataclass
+class _Episode:
+    subject: int
+    split: int
+    toy: int
+    attended: int
+    toy_position_m: np.ndarray
+    times_s: np.ndarray
+    tracked: np.ndarray
+    truth: np.ndarray
+    start_s: float
+    complete_s: float
+    retract_s: float
+    delay_true_s: float
+    delay_estimated_s: float
+
+
+def subjects_for(config: Config, only: list[str] | None, rng: np.random.Generator
+                 ) -> dict[str, SubjectConfig]:
+    """The configured subjects (or the named ones), plus ``collect.extra_subjects`` generated."""
+    named = dict(config.caregiver.subjects)
+    if only:
+        unknown = [name for name in only if name not in named]
+        if unknown:
+            raise InputError(f"--subjects: unknown subject {unknown[0]!r} "
+                             f"(caregiver.subjects has {', '.join(named)})")
+        named = {name: named[name] for name in only}
+    named.update(behaviour.generate_subjects(config.caregiver, config.collect.extra_subjects, rng))
+    if not named:
+        raise InputError("caregiver.subjects is empty and collect.extra_subjects is 0: no one to point for")
+    return named
+
+
+def run(config: Config, reach_model: Artifact, only: list[str] | None = None,
+        progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
+    settings, caregiver = config.collect, config.caregiver
+    rng = generator(config.run.seed, "collect-headpose")
+    people = subjects_for(config, only, rng)
+    model = model_from_arrays(reach_model.arrays)
+    lower, upper = reach_model.arrays["joint_lower_rad"], reach_model.arrays["joint_upper_rad"]
+    base_start = np.radians(config.point.start_deg)
+    base_gaze = GazeConfig(eye_pitch_deg=config.point.eye_pitch_deg)
+    mixed_each = _spread(settings.mixed_test_samples, len(people))
+    total = settings.samples_per_subject * len(people) + settings.mixed_test_samples
+    episodes: list[_Episode] = []
+    began = time.perf_counter()
+    with Scene(config.world) as scene:
+        scene.set_arm(np.zeros(6))
+        toy_positions = perceive_toys(scene, config, base_gaze)
+        toys_true = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
+        shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
+        person = scene.add_caregiver(np.asarray(caregiver.head_centre_m))
+        for index, subject in enumerate(people.values()):
+            head = behaviour.seat(caregiver, subject)
+            person.seat(head)
+            look_at(scene, head, base_gaze)  # engage the caregiver: look at them
+            eyes = np.mean([scene.eye_view(side).camera.centre_robot for side in ("left", "right")],
+                           axis=0)
+            windows = _face_windows(scene, head)
+            for split, count in ((0, settings.samples_per_subject), (1, mixed_each[index])):
+                for _ in range(count):
+                    episodes.append(_one_episode(
+                        scene, person, windows, model, lower, upper, base_start, config, caregiver,
+                        subject, index, split, head, eyes, toy_positions, toys_true, shoulder, rng))
+                    progress(len(episodes), total)
+    wall_s = time.perf_counter() - began
+    return _summarise(episodes, list(people), config, wall_s)
+
+
+def _one_episode(scene, person, windows, model, lower, upper, base_start, config: Config,
+                 caregiver: CaregiverConfig, subject: SubjectConfig, subject_index: int, split: int,
+                 head, eyes, toy_positions, toys_true, shoulder, rng) -> _Episode:
+    settings = config.collect
+    toy = int(rng.integers(len(toy_positions)))
+    start = base_start + np.radians(rng.normal(0, settings.start_jitter_deg, size=len(base_start)))
+    arm = reach(model, toy_positions[toy], np.clip(start, lower, upper), lower, upper, blind(scene),
+                config.point.controller)
+    hand = scene.true_hand_position()
+    attended = behaviour.attended_toy(shoulder, hand, toys_true, caregiver.ambiguity_m, rng)
+    start_s = settings.look_at_toy_s + settings.before_point_s
+    complete_s = start_s + arm.ticks * TICK_S
+    retract_s = complete_s + settings.hold_s
+    end_s = complete_s + settings.after_point_s
+    truth = behaviour.episode(caregiver, subject, head, eyes, toys_true[attended], attended,
+                              start_s, complete_s, end_s, rng)
+    tracked = np.full_like(truth.directions, np.nan)
+    for frame, now in enumerate(truth.times_s):
+        if now < settings.look_at_toy_s:
+            continue  # Nico is looking at the toy, not at the caregiver
+        scene.set_arm(_arm_pose(arm.joint_angles, start, now, start_s, retract_s, settings.retract_s))
+        person.face(truth.directions[frame])
+        tracked[frame] = _track(scene, windows, head)
+    estimated = estimate_delay(truth.times_s, tracked, start_s, complete_s,
+                               caregiver.rest_threshold_deg, settings.box_filter_frames)
+    return _Episode(subject_index, split, toy, attended, toy_positions[toy], truth.times_s, tracked,
+                    truth.directions, start_s, complete_s, retract_s, truth.delay_s, estimated)
+
+
+def _face_windows(scene: Scene, head_m: np.ndarray) -> list:
+    """Each eye's window around the caregiver's face (Nico's head holds still while it tracks)."""
+    windows = []
+    for side in ("left", "right"):
+        uv, _ = scene.eye_view(side).camera.project(head_m)
+        corner = (int(round(uv[0, 0])) - WINDOW_PX // 2, int(round(uv[0, 1])) - WINDOW_PX // 2)
+        windows.append(scene.window_view(side, corner, (WINDOW_PX, WINDOW_PX)))
+    return windows
+
+
+def _track(scene: Scene, windows: list, head_m: np.ndarray) -> np.ndarray:
+    """The head direction from both eyes (their mean; one eye if the other lost it; NaN if both)."""
+    found = []
+    for view in windows:
+        image = scene.render(view.view_gl, view.projection_gl, WINDOW_PX, WINDOW_PX)
+        pose = estimate_head_pose(image, view.camera,
+                                  float(np.linalg.norm(head_m - view.camera.centre_robot)))
+        if pose.found:
+            found.append(pose.direction)
+    if not found:
+        return np.full(3, np.nan)
+    mean = np.mean(found, axis=0)
+    return mean / np.linalg.norm(mean)
+
+
+def _arm_pose(trajectory: np.ndarray, rest: np.ndarray, now: float, start_s: float,
+              retract_s: float, retract_move_s: float) -> np.ndarray:
+    """Where the arm is at ``now``: resting, along the point's 10 Hz trajectory, held, retracting."""
+    if now < start_s:
+        return rest
+    if now < retract_s:
+        return trajectory[min(int(round((now - start_s) / TICK_S)), len(trajectory) - 1)]
+    fraction = min((now - retract_s) / retract_move_s, 1.0)
+    return trajectory[-1] + fraction * (rest - trajectory[-1])
+
+
+def _spread(total: int, parts: int) -> list[int]:
+    base, extra = divmod(total, parts)
+    return [base + (1 if index < extra else 0) for index in range(parts)]
+
+
+def _summarise(episodes: list[_Episode], names: list[str], config: Config,
+               wall_s: float) -> tuple[dict[str, np.ndarray], dict]:
+    settings = config.collect
+    estimated = np.array([e.delay_estimated_s for e in episodes])
+    true_delay = np.array([e.delay_true_s for e in episodes])
+    usable = np.isfinite(estimated)
+    if settings.extraction == "learned" and usable.any():
+        extraction_s = float(np.mean(estimated[usable]))
+    else:
+        extraction_s = settings.extraction_delay_s
+    head_pose = np.full((len(episodes), 3), np.nan)
+    for row, episode in enumerate(episodes):
+        head_pose[row] = _pose_at(episode, episode.complete_s + extraction_s)
+    valid = np.all(np.isfinite(head_pose), axis=1)
+    tracked = np.concatenate([e.tracked for e in episodes])
+    truth = np.concatenate([e.truth for e in episodes])
+    seen = np.all(np.isfinite(tracked), axis=1)
+    errors = angle_deg(tracked[seen], truth[seen])
+    lengths = np.array([len(e.times_s) for e in episodes])
+    intended = np.array([e.toy for e in episodes])
+    attended = np.array([e.attended for e in episodes])
+    subject = np.array([e.subject for e in episodes])
+    simulated_s = float(sum(e.times_s[-1] + 0.1 for e in episodes))
+    metrics = {
+        "samples": int(valid.sum()),
+        "episodes": len(episodes),
+        "subjects": len(names),
+        "headpose_error_deg_rms": float(np.sqrt(np.mean(errors**2))),
+        "headpose_error_deg_median": float(np.median(errors)),
+        "missing_frame_rate": float(1 - seen[_tracking_frames(episodes, settings)].mean()),
+        "delay_mean_s": float(np.mean(estimated[usable])),
+        "delay_sd_s": float(np.std(estimated[usable], ddof=1)),
+        "delay_mean_true_s": float(np.mean(true_delay)),
+        "delay_sd_true_s": float(np.std(true_delay, ddof=1)),
+        "delay_unestimated_rate": float(1 - usable.mean()),
+        "delay_mean_s_by_subject": {name: float(np.nanmean(estimated[subject == k]))
+                                    for k, name in enumerate(names)},
+        "extraction_s": extraction_s,
+        "label_noise_rate": float(np.mean(intended[valid] != attended[valid])),
+        "realtime_factor": simulated_s / wall_s,
+    }
+    arrays = {
+        "subject_names": np.array(names),
+        "subject": subject,
+        "split": np.array([e.split for e in episodes]),
+        "intended_toy": intended,
+        "attended_toy": attended,
+        "toy_position_m": np.array([e.toy_position_m for e in episodes]),
+        "head_pose": head_pose,
+        "sample_valid": valid,
+        "extraction_s": np.full(len(episodes), extraction_s),
+        "delay_estimated_s": estimated,
+        "delay_true_s": true_delay,
+        "start_s": np.array([e.start_s for e in episodes]),
+        "complete_s": np.array([e.complete_s for e in episodes]),
+        "retract_s": np.array([e.retract_s for e in episodes]),
+        "frame_start": np.concatenate([[0], np.cumsum(lengths)]),
+        "times_s": np.concatenate([e.times_s for e in episodes]),
+        "tracked_head_pose": tracked,
+        "true_head_pose": truth,
+        "toy_names": np.array(list(config.world.toys)),
+    }
+    return arrays, metrics
+
+
+def _pose_at(episode: _Episode, when_s: float) -> np.ndarray:
+    """The tracked pose at the frame nearest ``when_s`` (the nearest tracked frame within 0.2 s)."""
+    frame = int(round(when_s / 0.1))
+    for offset in (0, 1, -1, 2, -2):
+        k = frame + offset
+        if 0 <= k < len(episode.tracked) and np.all(np.isfinite(episode.tracked[k])):
+            return episode.tracked[k]
+    return np.full(3, np.nan)
+
+
+def _tracking_frames(episodes: list[_Episode], settings) -> np.ndarray:
+    """Frames in which Nico was looking at the caregiver (tracking was attempted)."""
+    return np.concatenate([e.times_s >= settings.look_at_toy_s for e in episodes])
