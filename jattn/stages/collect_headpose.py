@@ -218,6 +218,7 @@ def _summarise(episodes: list[_Episode], names: list[str], config: Config,
         "extraction_s": extraction_s,
         "label_noise_rate": float(np.mean(intended[valid] != attended[valid])),
         "realtime_factor": simulated_s / wall_s,
+        "perception_mode": "rendered",  # head poses from rendered images (there is no other mode yet)
     }
     arrays = {
         "subject_names": np.array(names),
