@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from jattn.artifacts import Artifact
-from jattn.config import CaregiverConfig, Config, GazeConfig, SubjectConfig
+from jattn.config import Config, GazeConfig, SubjectConfig
 from jattn.errors import InputError
 from jattn.learning.forward_model import model_from_arrays
 from jattn.learning.reaching import TICK_S, reach
@@ -37,6 +37,24 @@ from jattn.world.scene import Scene
 
 SCHEMA = "jattn.headpose/1"
 SECTIONS = ("run", "world", "point", "caregiver", "collect")
+
+
+@dataclass(frozen=True)
+class _Setup:
+    """What stays fixed across one subject's episodes."""
+
+    scene: Scene
+    person: object  # world.caregiver.CaregiverBody
+    windows: list
+    model: object  # learning.forward_model.ForwardModel
+    lower: np.ndarray
+    upper: np.ndarray
+    rest_pose: np.ndarray
+    toy_positions: list[np.ndarray]  # perceived
+    toys_true: np.ndarray  # scoring and the person's own eyes
+    shoulder: np.ndarray  # the person sees Nico's arm
+    head: np.ndarray
+    eyes: np.ndarray
 
 
 @dataclass
@@ -97,44 +115,43 @@ def run(config: Config, reach_model: Artifact, only: list[str] | None = None,
             look_at(scene, head, base_gaze)  # engage the caregiver: look at them
             eyes = np.mean([scene.eye_view(side).camera.centre_robot for side in ("left", "right")],
                            axis=0)
-            windows = _face_windows(scene, head)
+            setup = _Setup(scene, person, _face_windows(scene, head), model, lower, upper,
+                           base_start, toy_positions, toys_true, shoulder, head, eyes)
             for split, count in ((0, settings.samples_per_subject), (1, mixed_each[index])):
                 for _ in range(count):
-                    episodes.append(_one_episode(
-                        scene, person, windows, model, lower, upper, base_start, config, caregiver,
-                        subject, index, split, head, eyes, toy_positions, toys_true, shoulder, rng))
+                    episodes.append(_one_episode(setup, config, subject, index, split, rng))
                     progress(len(episodes), total)
     wall_s = time.perf_counter() - began
     return _summarise(episodes, list(people), config, wall_s)
 
 
-def _one_episode(scene, person, windows, model, lower, upper, base_start, config: Config,
-                 caregiver: CaregiverConfig, subject: SubjectConfig, subject_index: int, split: int,
-                 head, eyes, toy_positions, toys_true, shoulder, rng) -> _Episode:
-    settings = config.collect
-    toy = int(rng.integers(len(toy_positions)))
-    start = base_start + np.radians(rng.normal(0, settings.start_jitter_deg, size=len(base_start)))
-    arm = reach(model, toy_positions[toy], np.clip(start, lower, upper), lower, upper, blind(scene),
+def _one_episode(setup: _Setup, config: Config, subject: SubjectConfig, subject_index: int,
+                 split: int, rng: np.random.Generator) -> _Episode:
+    settings, caregiver, scene = config.collect, config.caregiver, setup.scene
+    toy = int(rng.integers(len(setup.toy_positions)))
+    rest = np.clip(setup.rest_pose + np.radians(rng.normal(0, settings.start_jitter_deg, 6)),
+                   setup.lower, setup.upper)
+    arm = reach(setup.model, setup.toy_positions[toy], rest, setup.lower, setup.upper, blind(scene),
                 config.point.controller)
-    hand = scene.true_hand_position()
-    attended = behaviour.attended_toy(shoulder, hand, toys_true, caregiver.ambiguity_m, rng)
+    attended = behaviour.attended_toy(setup.shoulder, scene.true_hand_position(), setup.toys_true,
+                                      caregiver.ambiguity_m, rng)
     start_s = settings.look_at_toy_s + settings.before_point_s
     complete_s = start_s + arm.ticks * TICK_S
     retract_s = complete_s + settings.hold_s
     end_s = complete_s + settings.after_point_s
-    truth = behaviour.episode(caregiver, subject, head, eyes, toys_true[attended], attended,
-                              start_s, complete_s, end_s, rng)
+    truth = behaviour.episode(caregiver, subject, setup.head, setup.eyes, setup.toys_true[attended],
+                              attended, start_s, complete_s, end_s, rng)
     tracked = np.full_like(truth.directions, np.nan)
     for frame, now in enumerate(truth.times_s):
         if now < settings.look_at_toy_s:
             continue  # Nico is looking at the toy, not at the caregiver
-        scene.set_arm(_arm_pose(arm.joint_angles, start, now, start_s, retract_s, settings.retract_s))
-        person.face(truth.directions[frame])
-        tracked[frame] = _track(scene, windows, head)
+        scene.set_arm(_arm_pose(arm.joint_angles, rest, now, start_s, retract_s, settings.retract_s))
+        setup.person.face(truth.directions[frame])
+        tracked[frame] = _track(scene, setup.windows, setup.head)
     estimated = estimate_delay(truth.times_s, tracked, start_s, complete_s,
                                caregiver.rest_threshold_deg, settings.box_filter_frames)
-    return _Episode(subject_index, split, toy, attended, toy_positions[toy], truth.times_s, tracked,
-                    truth.directions, start_s, complete_s, retract_s, truth.delay_s, estimated)
+    return _Episode(subject_index, split, toy, attended, setup.toy_positions[toy], truth.times_s,
+                    tracked, truth.directions, start_s, complete_s, retract_s, truth.delay_s, estimated)
 
 
 def _face_windows(scene: Scene, head_m: np.ndarray) -> list:
