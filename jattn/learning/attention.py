@@ -1,0 +1,61 @@
+"""The joint-attention mapping: head pose -> attended position -> the nearest toy (paper III-B).
+
+``select_spread_goal`` is the paper's "simultaneous optimization procedure" for the
+RBF network's two free parameters: every (spread, goal) pair is scored by k-fold
+cross-validation *within the training set* by the accuracy that matters -- the
+nearest toy to the predicted position -- with ties broken by the lower mean
+squared error of the position, and the best pair is refitted on all of it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from jattn.learning.rbfn import RBFNetworkRegressor
+
+
+def nearest_toy(positions_m: np.ndarray, toys_m: np.ndarray) -> np.ndarray:
+    """Index of the toy nearest each predicted position (N,)."""
+    return np.argmin(np.linalg.norm(positions_m[:, None, :] - toys_m[None, :, :], axis=2), axis=1)
+
+
+@dataclass(frozen=True)
+class Selection:
+    """The chosen pair, the network refitted on all training data, and the CV surface."""
+
+    spread: float
+    goal: float
+    network: RBFNetworkRegressor
+    accuracy_surface: np.ndarray  # (len(spreads), len(goals)) CV accuracy
+    mse_surface: np.ndarray  # (len(spreads), len(goals)) CV position MSE, m^2
+
+
+def select_spread_goal(head_pose: np.ndarray, target_m: np.ndarray, toys_m: np.ndarray,
+                       spreads: tuple[float, ...], goals: tuple[float, ...], folds: int,
+                       rng: np.random.Generator) -> Selection:
+    """Choose (spread, goal) by cross-validation on (head_pose, target_m) only; refit on all."""
+    count = len(head_pose)
+    folds = min(folds, count)
+    if folds < 2:
+        raise ValueError(f"{count} samples cannot be cross-validated")
+    parts = np.array_split(rng.permutation(count), folds)
+    labels = nearest_toy(target_m, toys_m)
+    accuracy = np.zeros((len(spreads), len(goals)))
+    mse = np.zeros_like(accuracy)
+    for i, spread in enumerate(spreads):
+        for j, goal in enumerate(goals):
+            hits, squared = 0, 0.0
+            for k, test in enumerate(parts):
+                train = np.concatenate([part for m, part in enumerate(parts) if m != k])
+                net = RBFNetworkRegressor(spread=spread, goal=goal).fit(head_pose[train], target_m[train])
+                predicted = net.predict(head_pose[test])
+                hits += int(np.sum(nearest_toy(predicted, toys_m) == labels[test]))
+                squared += float(np.sum((predicted - target_m[test]) ** 2))
+            accuracy[i, j], mse[i, j] = hits / count, squared / count
+    # Best accuracy first, then lowest MSE: lexicographic over the flattened surface.
+    order = np.lexsort((mse.ravel(), -accuracy.ravel()))
+    i, j = np.unravel_index(order[0], accuracy.shape)
+    network = RBFNetworkRegressor(spread=spreads[i], goal=goals[j]).fit(head_pose, target_m)
+    return Selection(float(spreads[i]), float(goals[j]), network, accuracy, mse)
