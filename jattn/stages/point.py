@@ -32,6 +32,7 @@ from jattn.seeding import generator
 from jattn.world.gaze import look_at
 from jattn.world.nico.model import HEAD_JOINTS
 from jattn.world.scene import Scene
+from jattn.world.subjects import distances_to_ray
 
 SCHEMA = "jattn.pointing/1"
 SECTIONS = ("run", "world", "point")
@@ -171,10 +172,7 @@ def pointing_angle_deg(shoulder_m: np.ndarray, hand_m: np.ndarray, target_m: np.
 
 def nearest_to_ray(shoulder_m: np.ndarray, hand_m: np.ndarray, points_m: np.ndarray) -> int:
     """Index of the point nearest the ray from the shoulder through the hand (an observer's pick)."""
-    ray = (hand_m - shoulder_m) / np.linalg.norm(hand_m - shoulder_m)
-    offsets = points_m - shoulder_m
-    along = np.maximum(offsets @ ray, 0.0)  # behind the shoulder: distance to the shoulder
-    return int(np.argmin(np.linalg.norm(offsets - along[:, None] * ray, axis=1)))
+    return int(np.argmin(distances_to_ray(shoulder_m, hand_m, points_m)))
 
 
 def given_targets(arrays: dict[str, np.ndarray]) -> np.ndarray:

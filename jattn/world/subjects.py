@@ -72,13 +72,19 @@ def seat(settings: CaregiverConfig, subject: SubjectConfig) -> np.ndarray:
     return np.asarray(settings.head_centre_m) + np.asarray(subject.seat_offset_m)
 
 
+def distances_to_ray(shoulder_m: np.ndarray, hand_m: np.ndarray, points_m: np.ndarray) -> np.ndarray:
+    """Distance of each point from the ray that starts at the shoulder and passes the hand
+    (a point behind the shoulder: its distance to the shoulder)."""
+    ray = (hand_m - shoulder_m) / np.linalg.norm(hand_m - shoulder_m)
+    offsets = points_m - shoulder_m
+    along = np.maximum(offsets @ ray, 0.0)
+    return np.linalg.norm(offsets - along[:, None] * ray, axis=1)
+
+
 def attended_toy(shoulder_m: np.ndarray, hand_m: np.ndarray, toys_m: np.ndarray, ambiguity_m: float,
                  rng: np.random.Generator) -> int:
     """The toy a person picks from the arm: nearest the shoulder->hand ray, coin flip if close."""
-    ray = (hand_m - shoulder_m) / np.linalg.norm(hand_m - shoulder_m)
-    offsets = toys_m - shoulder_m
-    along = np.maximum(offsets @ ray, 0.0)
-    distance = np.linalg.norm(offsets - along[:, None] * ray, axis=1)
+    distance = distances_to_ray(shoulder_m, hand_m, toys_m)
     order = np.argsort(distance)
     if len(order) > 1 and distance[order[1]] - distance[order[0]] < ambiguity_m:
         return int(order[rng.integers(2)])
