@@ -10,10 +10,9 @@ import numpy as np
 from jattn.artifacts import Artifact
 from jattn.config import Config, GazeConfig
 from jattn.figures.images import label, write_png
+from jattn.stages.point import TOY
 from jattn.world.nico.model import HEAD_JOINTS
 from jattn.world.scene import Scene
-
-TOY_KIND = 1  # stages.point.TOY
 
 
 def render(config: Config, pointing: Artifact, figures_dir: Path) -> list[Path]:
@@ -23,7 +22,7 @@ def render(config: Config, pointing: Artifact, figures_dir: Path) -> list[Path]:
     starts = arrays["trajectory_start"]
     paths, tiles = [], []
     with Scene(config.world) as scene:
-        for record in np.flatnonzero((arrays["kind"] == TOY_KIND) & (arrays["feedback"] == 1)):
+        for record in np.flatnonzero((arrays["kind"] == TOY) & (arrays["feedback"] == 1)):
             name = names[int(arrays["toy"][record])]
             final_pose = arrays["trajectory_joint_angles"][starts[record + 1] - 1]
             gaze = dict(zip((f"{spec.name}_deg" for spec in HEAD_JOINTS), arrays["gaze_deg"][record],

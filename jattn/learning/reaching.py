@@ -38,7 +38,6 @@ from jattn.learning.forward_model import ForwardModel
 from jattn.world.nico.model import ELBOW_JOINTS, SHOULDER_JOINTS
 
 ELBOW_FLEXION = ELBOW_JOINTS[1]
-TICK_S = 0.1  # the paper's 10 frames / samples per second
 
 
 @dataclass(frozen=True)

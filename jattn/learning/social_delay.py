@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-FRAME_S = 0.1
+from jattn.timing import FRAME_S
 
 
 def angle_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -25,12 +25,13 @@ from jattn.artifacts import Artifact
 from jattn.config import Config, GazeConfig, SubjectConfig
 from jattn.errors import InputError
 from jattn.learning.forward_model import model_from_arrays
-from jattn.learning.reaching import TICK_S, reach
+from jattn.learning.reaching import reach
 from jattn.learning.social_delay import angle_deg, estimate_delay
 from jattn.perception.headpose import WINDOW_PX, estimate_head_pose
 from jattn.progress import Progress, no_progress
 from jattn.seeding import generator
 from jattn.stages.point import blind, perceive_toys
+from jattn.timing import FRAME_S
 from jattn.world import subjects as behaviour
 from jattn.world.gaze import look_at
 from jattn.world.scene import Scene
@@ -136,7 +137,7 @@ def _one_episode(setup: _Setup, config: Config, subject: SubjectConfig, subject_
     attended = behaviour.attended_toy(setup.shoulder, scene.true_hand_position(), setup.toys_true,
                                       caregiver.ambiguity_m, rng)
     start_s = settings.look_at_toy_s + settings.before_point_s
-    complete_s = start_s + arm.ticks * TICK_S
+    complete_s = start_s + arm.ticks * FRAME_S
     retract_s = complete_s + settings.hold_s
     end_s = complete_s + settings.after_point_s
     truth = behaviour.episode(caregiver, subject, setup.head, setup.eyes, setup.toys_true[attended],
@@ -185,7 +186,7 @@ def _arm_pose(trajectory: np.ndarray, rest: np.ndarray, now: float, start_s: flo
     if now < start_s:
         return rest
     if now < retract_s:
-        return trajectory[min(int(round((now - start_s) / TICK_S)), len(trajectory) - 1)]
+        return trajectory[min(int(round((now - start_s) / FRAME_S)), len(trajectory) - 1)]
     fraction = min((now - retract_s) / retract_move_s, 1.0)
     return trajectory[-1] + fraction * (rest - trajectory[-1])
 
@@ -217,7 +218,7 @@ def _summarise(episodes: list[_Episode], names: list[str], config: Config,
     intended = np.array([e.toy for e in episodes])
     attended = np.array([e.attended for e in episodes])
     subject = np.array([e.subject for e in episodes])
-    simulated_s = float(sum(e.times_s[-1] + 0.1 for e in episodes))
+    simulated_s = float(sum(e.times_s[-1] + FRAME_S for e in episodes))
     metrics = {
         "samples": int(valid.sum()),
         "episodes": len(episodes),
@@ -263,7 +264,7 @@ def _summarise(episodes: list[_Episode], names: list[str], config: Config,
 
 def _pose_at(episode: _Episode, when_s: float) -> np.ndarray:
     """The tracked pose at the frame nearest ``when_s`` (the nearest tracked frame within 0.2 s)."""
-    frame = int(round(when_s / 0.1))
+    frame = int(round(when_s / FRAME_S))
     for offset in (0, 1, -1, 2, -2):
         k = frame + offset
         if 0 <= k < len(episode.tracked) and np.all(np.isfinite(episode.tracked[k])):

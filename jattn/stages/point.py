@@ -24,11 +24,12 @@ from jattn.artifacts import Artifact
 from jattn.config import Config, GazeConfig, ToyConfig
 from jattn.errors import InputError
 from jattn.learning.forward_model import model_from_arrays
-from jattn.learning.reaching import TICK_S, reach
+from jattn.learning.reaching import reach
 from jattn.perception.blobs import hue_of, to_hsv
 from jattn.perception.locate import Sighting, locate_ball
 from jattn.progress import Progress, no_progress
 from jattn.seeding import generator
+from jattn.timing import FRAME_S
 from jattn.world.gaze import look_at
 from jattn.world.nico.model import HEAD_JOINTS
 from jattn.world.scene import Scene
@@ -225,7 +226,7 @@ def _summarise(records: list[_Record], toy_truth: np.ndarray, peer_error_mm: np.
         "reach_s_median": float(np.median(solve_s[select(REACHABLE, 1)])),
         "reach_s_median_open_loop": float(np.median(solve_s[select(REACHABLE, 0)])),
         "point_s_median": float(np.median(solve_s[pointing & (feedback == 1)])),
-        "movement_s_median": float(np.median(ticks[feedback == 1]) * TICK_S),
+        "movement_s_median": float(np.median(ticks[feedback == 1]) * FRAME_S),
         "peer_ik_error_mm_median": float(np.median(peer_error_mm)),
         "peer_ik_error_mm_p95": float(np.percentile(peer_error_mm, 95)),
         "peer_ik_s_median": float(np.median(peer_s)),

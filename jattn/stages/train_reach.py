@@ -13,6 +13,7 @@ import numpy as np
 
 from jattn.artifacts import Artifact
 from jattn.config import Config
+from jattn.errors import InputError
 from jattn.learning import model_selection
 from jattn.learning.forward_model import Scaling, finite_difference_jacobian
 from jattn.progress import Progress, no_progress
@@ -38,6 +39,9 @@ def run(config: Config, babble: Artifact,
     """
     settings = config.forward_model
     joint_angles, hand_m = babble.arrays["joint_angles"], babble.arrays["hand_position"]
+    if len(joint_angles) < 2:
+        raise InputError(f"babble.npz has {len(joint_angles)} sample; cross-validation needs at least 2 "
+                         "(the paper babbled 120): rerun `jattn babble --samples N`")
     lower, upper = babble_ranges_rad(config.babble, arm_joints(config.world.arm))
     scaling = Scaling.fit_range(lower, upper)
     rng = generator(config.run.seed, "train-reach")

@@ -33,8 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from jattn.config import CaregiverConfig, SubjectConfig
-
-FRAME_S = 0.1
+from jattn.timing import FRAME_S
 
 
 @dataclass(frozen=True)

@@ -130,3 +130,13 @@ def test_collect_headpose_needs_the_pointing_artifact(tmp_path, capsys, monkeypa
     monkeypatch.chdir(tmp_path)
     assert main(["collect-headpose", *CI]) == 2
     assert "pointing.npz not found; run `jattn point` first" in capsys.readouterr().err
+
+
+def test_train_reach_refuses_a_single_babbling_sample(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["babble", *CI, "--samples", "1"]) == 0
+    capsys.readouterr()
+    assert main(["train-reach", *CI]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "babble.npz has 1 sample" in err[0]
+    assert not (tmp_path / "runs" / "ci" / "reach_model.npz").exists()
