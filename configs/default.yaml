@@ -48,13 +48,33 @@ world:
 babble:
   samples: 120                 # the paper's babbling budget (III-A, V)
   max_attempts_per_sample: 50  # hand-unseen or colliding configurations redrawn at most this often
+  # A share of the poses stretch the arm: the elbow drawn within extended_elbow_deg of straight
+  # (the other joints as below). Infants reach for what they see, also for what is out of
+  # reach -- the premise of imperative pointing (paper III-A) -- so a stretched arm is a
+  # regular part of their motor experience; joint-uniform draws alone give it 15/110 = 14% of
+  # the poses, and pointing, which ends there, then rests on extrapolation (issue 9). 0.25 was
+  # chosen from {0, 0.25, 0.4} by benchmarks/bench_pointing_seeds.py on seeds 100-109, which
+  # are not the seeds reported in the README.
+  extended_share: 0.25
+  extended_elbow_deg: 15.0
   gaze:
-    # Nico watches the space in front of its right shoulder while it babbles (yaw to the
-    # right, looking down); of the poses below that do not collide, ~40% keep the whole
-    # mitten in both eyes' view from here (measured over 150 poses).
+    # Nico first looks at the space in front of its right shoulder (yaw to the right, looking
+    # down); of the poses below that do not collide, ~40% keep the whole mitten in both eyes'
+    # view from here (measured over 150 poses).
     neck_yaw_deg: -25.0
     neck_pitch_deg: 10.0
     eye_pitch_deg: 10.0
+  # Where Nico looks for its hand, in turn, when the first look does not find it: ahead and
+  # down at the table, to its left (across the body), up, and down into its lap. From the
+  # first look alone 43% of collision-free poses show the hand (31% of those across the body,
+  # abduction < -20 deg); with these, 72% (86%) -- measured over 250 poses. A pose that no
+  # look finds is redrawn, so without the search babbling would leave out whole regions of
+  # the arm's range that pointing needs (issue 9).
+  search_gazes:
+    - {neck_yaw_deg: 0.0, neck_pitch_deg: 25.0, eye_pitch_deg: 10.0}
+    - {neck_yaw_deg: 25.0, neck_pitch_deg: 20.0, eye_pitch_deg: 10.0}
+    - {neck_yaw_deg: -20.0, neck_pitch_deg: -15.0, eye_pitch_deg: 0.0}
+    - {neck_yaw_deg: -10.0, neck_pitch_deg: 40.0, eye_pitch_deg: 15.0}
   # Babbling ranges (deg), inside the joint limits: infants' spontaneous arm movements stay
   # mostly in front of the body (von Hofsten 1991); beyond ~95 deg flexion or ~110 deg elbow
   # flexion the hand leaves the eyes' view (above the head, or against the face).
@@ -69,12 +89,27 @@ babble:
 forward_model:
   # train-reach: the candidates, chosen between by 5-fold cross-validation on the babbled
   # (perceived) hand positions. Widths are in joint-range units (each joint scaled to [-1, 1]).
+  # Families: rbf (one width for all joints, from the grid below), rbf_ard (one width per
+  # joint, set with the ridge by the marginal likelihood: the GP view of the same network) and
+  # mlp. The MLP is left out by default: its CV error matches the RBF nets', but where pointing
+  # ends (the edge of the babbled range) it extrapolated wildly whenever it won -- 100-400 mm
+  # off, pointing 50-70 deg wrong in 1-4 of 10 seeds -- where an RBF net falls back toward the
+  # mean away from its data (measured, issue 9).
+  families: [rbf, rbf_ard]
   folds: 5
+  # Pointing support: the chosen model refitted without the straightest-elbow edge_share of the
+  # babbled poses and tested on them -- Nico's own estimate of its error where pointing ends.
+  # Below pointing_min_extended_samples such poses, or above pointing_max_edge_rmse_mm, train-reach
+  # warns that the set is too poor to point from.
+  edge_share: 0.2
+  pointing_min_extended_samples: 10
+  pointing_max_edge_rmse_mm: 25.0
   rbf_widths: [0.8, 1.2, 1.8, 2.5, 3.5, 5.0]
   rbf_ridges: [1.0e-12, 1.0e-10, 1.0e-8, 1.0e-6, 1.0e-4]
   mlp_hidden: [16, 32, 64]
   mlp_l2: [1.0e-5, 1.0e-4, 1.0e-3]
   mlp_restarts: 2
+  evidence_restarts: 2  # rbf_ard: extra random starts of the marginal-likelihood optimiser
   fresh_poses: 300      # unseen random poses for scoring against the simulator
   jacobian_poses: 50    # poses at which the analytic Jacobian is checked
 
@@ -100,6 +135,7 @@ point:
 
 curve:
   budgets: [15, 30, 60, 120, 240, 480]
+  family: rbf_ard   # fitted by the evidence at each budget (rbf: the width/ridge grid, by CV)
   seeds: 3
   reach_targets: 10
 

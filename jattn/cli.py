@@ -54,6 +54,8 @@ def _save(cfg, stage, name: str, arrays: dict, metrics: dict, quiet: bool,
                           inputs={item: run_dir / f"{item}.npz" for item in upstream})
     shown = getattr(stage, "SUMMARY", None)
     _summary(quiet, path, {key: metrics[key] for key in shown} if shown else metrics)
+    for warning in metrics.get("warnings", []):
+        typer.echo(f"warning: {warning}", err=True)
     return path
 
 
@@ -61,7 +63,7 @@ def _summary(quiet: bool, path: Path, metrics: dict) -> None:
     if quiet:
         return
     shown = ", ".join(f"{key}={value:.4g}" if isinstance(value, float) else f"{key}={value}"
-                      for key, value in metrics.items() if not isinstance(value, dict))
+                      for key, value in metrics.items() if not isinstance(value, (dict, list)))
     typer.echo(f"wrote {path}: {shown}")
 
 

@@ -22,9 +22,10 @@ from jattn.errors import InputError
 
 
 def _range(*, ge: float | None = None, gt: float | None = None, le: float | None = None,
-           lt: float | None = None, length: int | None = None, **kwargs: Any) -> Any:
+           lt: float | None = None, length: int | None = None, min_length: int | None = None,
+           **kwargs: Any) -> Any:
     """A dataclass field with bounds (checked on load) for numbers or each item of a list."""
-    bounds = {"ge": ge, "gt": gt, "le": le, "lt": lt, "length": length}
+    bounds = {"ge": ge, "gt": gt, "le": le, "lt": lt, "length": length, "min_length": min_length}
     return field(metadata={k: v for k, v in bounds.items() if v is not None}, **kwargs)
 
 
@@ -114,7 +115,10 @@ class BabbleRangesConfig:
 class BabbleConfig:
     samples: int = _range(ge=1, le=100_000, default=120)
     max_attempts_per_sample: int = _range(ge=1, le=10_000, default=50)
+    extended_share: float = _range(ge=0, le=1, default=0.0)
+    extended_elbow_deg: float = _range(gt=0, le=90, default=15.0)
     gaze: GazeConfig = field(default_factory=GazeConfig)
+    search_gazes: tuple[GazeConfig, ...] = ()
     joint_ranges: BabbleRangesConfig = field(default_factory=BabbleRangesConfig)
 
 
@@ -122,12 +126,18 @@ class BabbleConfig:
 class ForwardModelConfig:
     """``train-reach``: the candidate networks, chosen between by k-fold cross-validation."""
 
+    families: tuple[Literal["rbf", "rbf_ard", "mlp"], ...] = _range(min_length=1,
+                                                                   default=("rbf", "rbf_ard"))
     folds: int = _range(ge=2, le=20, default=5)
+    edge_share: float = _range(gt=0, lt=1, default=0.2)
+    pointing_min_extended_samples: int = _range(ge=0, le=100_000, default=10)
+    pointing_max_edge_rmse_mm: float = _range(gt=0, default=25.0)
     rbf_widths: tuple[float, ...] = _range(gt=0, default=(0.8, 1.2, 1.8, 2.5, 3.5, 5.0))
     rbf_ridges: tuple[float, ...] = _range(gt=0, default=(1e-12, 1e-10, 1e-8, 1e-6, 1e-4))
     mlp_hidden: tuple[int, ...] = _range(ge=1, le=512, default=(16, 32, 64))
     mlp_l2: tuple[float, ...] = _range(ge=0, default=(1e-5, 1e-4, 1e-3))
     mlp_restarts: int = _range(ge=1, le=20, default=2)
+    evidence_restarts: int = _range(ge=0, le=20, default=2)
     fresh_poses: int = _range(ge=10, le=100_000, default=300)
     jacobian_poses: int = _range(ge=1, le=10_000, default=50)
 
@@ -167,6 +177,7 @@ class CurveConfig:
     """``reach-curve``: forward-model and reaching error against the babbling budget."""
 
     budgets: tuple[int, ...] = _range(ge=2, default=(15, 30, 60, 120, 240, 480))
+    family: Literal["rbf", "rbf_ard"] = "rbf_ard"
     seeds: int = _range(ge=1, le=100, default=3)
     reach_targets: int = _range(ge=1, le=10_000, default=10)
 
@@ -416,7 +427,9 @@ def _coerce(hint: Any, value: Any, key: str, path: Path, bounds: Any) -> Any:
             raise InputError(f"{path}: {key} must be a list, got {_kind(value)}")
         if "length" in bounds and len(value) != bounds["length"]:
             raise InputError(f"{path}: {key} must have {bounds['length']} items, got {len(value)}")
-        return tuple(_scalar(args[0], item, f"{key}[{i}]", path, bounds) for i, item in enumerate(value))
+        if len(value) < bounds.get("min_length", 0):
+            raise InputError(f"{path}: {key} must have at least {bounds['min_length']} item(s)")
+        return tuple(_coerce(args[0], item, f"{key}[{i}]", path, bounds) for i, item in enumerate(value))
     if origin in (typing.Union, types.UnionType):
         return _scalar(next(a for a in args if a is not type(None)), value, key, path, bounds)
     return _scalar(hint, value, key, path, bounds)

@@ -36,6 +36,8 @@ def _write(tmp_path, text):
      "world.toys.X.rgb must have 3 items"),
     ("world: {toys: {X: {animal: owl, z_m: 0.5, rgb: [1, 0, 0]}}}", "missing key world.toys.X.x_m"),
     ("babble: [1, 2]", "babble must be a mapping"),
+    ("forward_model: {families: [rbf, svm]}", "forward_model.families[1] must be one of rbf, rbf_ard, mlp"),
+    ("forward_model: {families: []}", "forward_model.families must have at least 1 item"),
 ])
 def test_bad_values_are_refused_with_file_and_key(tmp_path, text, expected):
     path = _write(tmp_path, text)

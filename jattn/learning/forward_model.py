@@ -1,9 +1,12 @@
 """Forward models of the arm, joint angles (6, rad) -> hand position (3, m, robot frame).
 
-Two network families, each with an analytic Jacobian (3 x 6):
+Network families, each with an analytic Jacobian (3 x 6):
 
 - ``RBFNet``: Gaussian units centred on the training poses, a linear output layer
   solved by ridge regression (Sun & Scassellati's reaching work used an RBF net);
+  one width for all joints, chosen with the ridge from a grid;
+- ``EvidenceRBFNet``: the same network with one width per joint, widths and ridge
+  set by the marginal likelihood (it is stored as an ``RBFNet``);
 - ``MLPNet``: one tanh hidden layer trained by L-BFGS on squared error + L2.
 
 Inputs are scaled to [-1, 1] over the babbling ranges, outputs standardised;
@@ -13,6 +16,7 @@ both scalings are folded into ``jacobian``. A model is stored as plain arrays
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,12 +46,15 @@ class Scaling:
 
 
 class RBFNet:
-    """Gaussian RBF network: f(x) = sum_k w_k exp(-|x - c_k|^2 / (2 s^2)) + b, x scaled."""
+    """Gaussian RBF network: f(x) = sum_k w_k exp(-sum_j (x_j - c_kj)^2 / (2 s_j^2)) + b, x scaled.
+
+    ``width`` is one width for every joint, or one per joint (6,).
+    """
 
     kind = "rbf"
 
-    def __init__(self, width: float, ridge: float):
-        self.width, self.ridge = float(width), float(ridge)
+    def __init__(self, width: float | np.ndarray, ridge: float):
+        self.width, self.ridge = np.asarray(width, dtype=float), float(ridge)
 
     def fit(self, joint_angles: np.ndarray, hand_m: np.ndarray, input_scaling: Scaling,
             rng: np.random.Generator | None = None) -> RBFNet:
@@ -61,8 +68,8 @@ class RBFNet:
         return self
 
     def _activations(self, scaled: np.ndarray) -> np.ndarray:
-        squared = ((scaled[:, None, :] - self.centres[None, :, :]) ** 2).sum(axis=2)
-        return np.exp(-squared / (2 * self.width**2))
+        squared = (((scaled[:, None, :] - self.centres[None, :, :]) / self.width) ** 2).sum(axis=2)
+        return np.exp(-squared / 2)
 
     def _design(self, scaled: np.ndarray) -> np.ndarray:
         return np.hstack([self._activations(scaled), np.ones((len(scaled), 1))])
@@ -75,22 +82,67 @@ class RBFNet:
         """d hand / d theta (3, 6) at one pose."""
         scaled = self.input_scaling.apply(np.asarray(joint_angles, dtype=float)[None, :])
         phi = self._activations(scaled)[0]  # (K,)
-        # d phi_k / d x = -phi_k (x - c_k) / s^2, in scaled units.
+        # d phi_k / d x_j = -phi_k (x_j - c_kj) / s_j^2, in scaled units.
         dphi = -(phi[:, None] * (scaled[0][None, :] - self.centres)) / self.width**2  # (K, 6)
         scaled_jacobian = self.weights[:-1].T @ dphi  # (3, 6)
         return self.output_scaling.scale[:, None] * scaled_jacobian / self.input_scaling.scale[None, :]
 
     def to_arrays(self) -> dict[str, np.ndarray]:
-        return {"kind": np.array(self.kind), "width": np.array(self.width),
+        return {"kind": np.array(RBFNet.kind), "width": self.width,
                 "ridge": np.array(self.ridge), "centres": self.centres, "weights": self.weights,
                 **_scaling_arrays(self.input_scaling, self.output_scaling)}
 
     @classmethod
     def from_arrays(cls, arrays: dict[str, np.ndarray]) -> RBFNet:
-        model = cls(float(arrays["width"]), float(arrays["ridge"]))
+        model = RBFNet(arrays["width"], float(arrays["ridge"]))
         model.centres, model.weights = arrays["centres"], arrays["weights"]
         model.input_scaling, model.output_scaling = _scalings(arrays)
         return model
+
+
+class EvidenceRBFNet(RBFNet):
+    """The RBF network with one width per joint, widths and ridge chosen by the evidence.
+
+    A Gaussian RBF network with a unit on every sample and a ridge-solved output layer is
+    the posterior mean of a Gaussian process with a squared-exponential kernel, so its free
+    parameters can be set by maximising the marginal likelihood of the (standardised)
+    outputs (type-II maximum likelihood, Rasmussen & Williams 2006, ch. 5) rather than by a
+    grid: one width per joint ("automatic relevance determination", MacKay 1994; Neal 1996),
+    a signal scale and a noise level. Joints that barely move the hand (the wrists) get wide
+    units; those that move it most get narrow ones. The result is an ordinary ``RBFNet``
+    (saved and reloaded as one): weights = signal scale x the GP's dual coefficients, no bias.
+    """
+
+    kind = "rbf_ard"
+
+    def __init__(self, restarts: int = 2, width_bounds: tuple[float, float] = (0.05, 100.0)):
+        super().__init__(1.0, 0.0)
+        self.restarts, self.width_bounds = int(restarts), width_bounds
+
+    def fit(self, joint_angles: np.ndarray, hand_m: np.ndarray, input_scaling: Scaling,
+            rng: np.random.Generator | None = None) -> EvidenceRBFNet:
+        from sklearn.exceptions import ConvergenceWarning
+        from sklearn.gaussian_process import GaussianProcessRegressor
+        from sklearn.gaussian_process.kernels import RBF, ConstantKernel, WhiteKernel
+
+        rng = rng if rng is not None else np.random.default_rng(0)
+        self.input_scaling = input_scaling
+        self.output_scaling = Scaling.fit_standard(hand_m)
+        self.centres = input_scaling.apply(joint_angles)
+        kernel = (ConstantKernel(1.0, (1e-2, 1e2))
+                  * RBF(np.ones(self.centres.shape[1]), length_scale_bounds=self.width_bounds)
+                  + WhiteKernel(1e-4, noise_level_bounds=(1e-10, 1e-1)))
+        process = GaussianProcessRegressor(kernel, n_restarts_optimizer=self.restarts,
+                                           random_state=int(rng.integers(2**31)))
+        with warnings.catch_warnings():
+            # A width at its upper bound says that joint hardly moves the hand: an answer.
+            warnings.simplefilter("ignore", ConvergenceWarning)
+            process.fit(self.centres, self.output_scaling.apply(hand_m))
+        signal, shape = process.kernel_.k1.k1.constant_value, process.kernel_.k1.k2
+        self.width = np.asarray(shape.length_scale, dtype=float)
+        self.ridge = float(process.kernel_.k2.noise_level / signal)
+        self.weights = np.vstack([signal * process.alpha_, np.zeros((1, hand_m.shape[1]))])
+        return self
 
 
 class MLPNet:
@@ -167,7 +219,7 @@ class MLPNet:
 
 
 ForwardModel = RBFNet | MLPNet
-FAMILIES = {"rbf": RBFNet, "mlp": MLPNet}
+FAMILIES = {"rbf": RBFNet, "mlp": MLPNet}  # how each is stored (an EvidenceRBFNet is an RBFNet)
 
 
 def model_from_arrays(arrays: dict[str, np.ndarray]) -> ForwardModel:

@@ -48,6 +48,7 @@ class _Record:
     toy: int  # index into config.world.toys, -1 for other targets
     result: object
     true_hand_m: np.ndarray
+    model_hand_m: np.ndarray  # the forward model's hand at the final pose
     true_shoulder_m: np.ndarray
     gaze_deg: np.ndarray
     solve_s: float
@@ -83,8 +84,8 @@ def run(config: Config, reach_model: Artifact, progress: Progress = no_progress,
                 began = time.perf_counter()
                 result = reach(model, target, start, lower, upper, move, settings.controller)
                 records.append(_Record(kind, feedback, np.asarray(target, dtype=float), toy, result,
-                                       scene.true_hand_position(), shoulder, _gaze_deg(gaze),
-                                       time.perf_counter() - began))
+                                       scene.true_hand_position(), model.predict(result.joint_angles[-1])[0],
+                                       shoulder, _gaze_deg(gaze), time.perf_counter() - began))
                 progress(len(records), total)
 
         for target in reachable_targets(scene, settings.reachable_targets, lower, upper, rng):
@@ -95,7 +96,8 @@ def run(config: Config, reach_model: Artifact, progress: Progress = no_progress,
             peer_error_mm.append(float(np.linalg.norm(scene.true_hand_position() - target) * 1000))
         for index, position in enumerate(toy_positions):
             attempt(TOY, position, index)
-        for target in far_targets(shoulder, settings.far_targets, settings.far_distance_m, rng):
+        for target in far_targets(shoulder, settings.far_targets, settings.far_distance_m,
+                                  config.world.table.top_y_m, rng):
             attempt(FAR, target)
         for target in extra_targets:
             attempt(GIVEN, np.array(target))
@@ -154,14 +156,28 @@ def reachable_targets(scene: Scene, count: int, lower: np.ndarray, upper: np.nda
 
 
 def far_targets(shoulder_m: np.ndarray, count: int, distance_m: tuple[float, float],
-                rng: np.random.Generator) -> list[np.ndarray]:
-    """Points beyond reach in front of Nico: +-45 deg of azimuth, 0-35 deg below the shoulder."""
-    azimuth = rng.uniform(-np.pi / 4, np.pi / 4, count)
-    depression = rng.uniform(0.0, np.radians(35), count)
-    distance = rng.uniform(*distance_m, count)
-    direction = np.stack([np.sin(azimuth) * np.cos(depression), np.sin(depression),
-                          np.cos(azimuth) * np.cos(depression)], axis=1)
-    return list(shoulder_m + direction * distance[:, None])
+                table_top_y_m: float, rng: np.random.Generator) -> list[np.ndarray]:
+    """Points beyond reach in front of Nico: +-45 deg of azimuth, 0-35 deg below the shoulder,
+    ``distance_m`` from it, and not below the table top (robot Y is down).
+
+    A point under the table could only be pointed at through it: the arm would have to be
+    where babbling never was (such poses collide) and no observer would read it.
+    """
+    targets: list[np.ndarray] = []
+    for _ in range(1000 * count):
+        if len(targets) == count:
+            break
+        azimuth = rng.uniform(-np.pi / 4, np.pi / 4)
+        depression = rng.uniform(0.0, np.radians(35))
+        direction = np.array([np.sin(azimuth) * np.cos(depression), np.sin(depression),
+                              np.cos(azimuth) * np.cos(depression)])
+        target = shoulder_m + direction * rng.uniform(*distance_m)
+        if target[1] <= table_top_y_m:
+            targets.append(target)
+    if len(targets) < count:
+        raise InputError("point.far_targets: no point 0-35 deg below the shoulder lies above the "
+                         "table (world.table.top_y_m); lower the table or set point.far_targets: 0")
+    return targets
 
 
 def pointing_angle_deg(shoulder_m: np.ndarray, hand_m: np.ndarray, target_m: np.ndarray) -> float:
@@ -189,6 +205,7 @@ def _summarise(records: list[_Record], toy_truth: np.ndarray, peer_error_mm: np.
                           for r in records])
     picked = np.array([observed_toy(r.true_shoulder_m, r.true_hand_m, toy_truth) for r in records])
     toy = np.array([r.toy for r in records])
+    end_model_error_mm = np.array([np.linalg.norm(r.model_hand_m - r.true_hand_m) * 1000 for r in records])
     ticks = np.array([r.result.ticks for r in records])
     solve_s = np.array([r.solve_s for r in records])
 
@@ -210,6 +227,10 @@ def _summarise(records: list[_Record], toy_truth: np.ndarray, peer_error_mm: np.
         "pointing_error_deg_median_open_loop": float(np.median(angle_deg[pointing & (feedback == 0)])),
         "pointing_error_deg_max_open_loop": float(np.max(angle_deg[pointing & (feedback == 0)])),
         "toy_pointing_error_deg_max": float(np.max(angle_deg[toys_closed])),
+        # The forward model's error where pointing ends (true vs predicted hand), both modes:
+        # the edge of the babbled range, where the model extrapolates.
+        "point_end_model_error_mm_median": float(np.median(end_model_error_mm[pointing])),
+        "point_end_model_error_mm_max": float(np.max(end_model_error_mm[pointing])),
         "pointing_toy_accuracy": float(np.mean(picked[toys_closed] == toy[toys_closed])),
         "pointing_toy_accuracy_open_loop": float(np.mean(picked[toys_open] == toy[toys_open])),
         "elbow_cut_rate_far": float(np.mean([r.result.elbow_cut_tick >= 0 for r in records
@@ -233,6 +254,7 @@ def _summarise(records: list[_Record], toy_truth: np.ndarray, peer_error_mm: np.
         "true_hand_m": np.array([r.true_hand_m for r in records]),
         "true_shoulder_m": np.array([r.true_shoulder_m for r in records]),
         "final_error_mm": final_error_mm, "pointing_error_deg": angle_deg,
+        "end_model_error_mm": end_model_error_mm,
         "elbow_cut_tick": np.array([r.result.elbow_cut_tick for r in records]),
         "converged": np.array([r.result.converged for r in records]),
         "gaze_deg": np.array([r.gaze_deg for r in records]),

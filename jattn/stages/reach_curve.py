@@ -2,10 +2,12 @@
 
 For each seed, Nico babbles the largest budget once; each smaller budget is its
 first N samples (what it would have had, had it stopped earlier). At every
-budget the RBF width and ridge are re-chosen by cross-validation (the MLP
-family is left out here: its grid costs minutes per fit at 480 samples, and
-``train-reach`` reports how it compares at the paper's 120), then scored on
-the same fresh poses and reaching targets as every other budget.
+budget the forward model of ``curve.family`` is fitted afresh -- ``rbf_ard``
+(train-reach's usual choice) sets its widths and ridge by the evidence, so it
+needs no cross-validation; ``rbf`` re-chooses its width and ridge from the
+``forward_model`` grid by CV -- then scored on the same fresh poses and
+reaching targets as every other budget. (Cross-validating the evidence-tuned
+net as train-reach does would cost minutes per seed at 480 samples.)
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import numpy as np
 
 from jattn.config import Config, GazeConfig
 from jattn.learning import model_selection
-from jattn.learning.forward_model import Scaling
+from jattn.learning.forward_model import EvidenceRBFNet, ForwardModel, Scaling
 from jattn.learning.reaching import reach
 from jattn.progress import Progress, no_progress
 from jattn.seeding import generator
@@ -29,7 +31,6 @@ from jattn.world.scene import Scene
 
 SCHEMA = "jattn.reach_curve/1"
 SECTIONS = ("run", "world", "babble", "forward_model", "point", "curve")
-FAMILIES = ("rbf",)
 
 
 def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
@@ -57,9 +58,7 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
             progress(done, steps)
             for column, budget in enumerate(budgets):
                 angles, hands = data["joint_angles"][:budget], data["hand_position"][:budget]
-                best = model_selection.select(angles, hands, scaling, config.forward_model, rng,
-                                              FAMILIES)[0]
-                model = best.build(config.forward_model.mlp_restarts).fit(angles, hands, scaling, rng)
+                model = _fit(angles, hands, scaling, config, rng)
                 fk_mm = np.linalg.norm(model.predict(fresh) - fresh_truth, axis=1) * 1000
                 results["fk_error_mm_median"][seed_index, column] = np.median(fk_mm)
                 for key, move in (("reach_error_mm_median", seeing(scene)),
@@ -75,3 +74,12 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
     metrics = {f"{key}_at_{int(b)}": float(np.median(results[key][:, i]))
                for key in results for i, b in enumerate(budgets)}
     return {"budgets": budgets, **results}, metrics
+
+
+def _fit(joint_angles: np.ndarray, hand_m: np.ndarray, scaling: Scaling, config: Config,
+         rng: np.random.Generator) -> ForwardModel:
+    settings = config.forward_model
+    if config.curve.family == "rbf_ard":
+        return EvidenceRBFNet(settings.evidence_restarts).fit(joint_angles, hand_m, scaling, rng)
+    best = model_selection.select(joint_angles, hand_m, scaling, settings, rng, ("rbf",))[0]
+    return best.build(settings).fit(joint_angles, hand_m, scaling, rng)

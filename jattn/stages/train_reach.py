@@ -15,15 +15,16 @@ from jattn.artifacts import Artifact
 from jattn.config import Config
 from jattn.errors import InputError
 from jattn.learning import model_selection
-from jattn.learning.forward_model import Scaling, finite_difference_jacobian
+from jattn.learning.forward_model import ForwardModel, Scaling, finite_difference_jacobian
 from jattn.progress import Progress, no_progress
 from jattn.seeding import generator
 from jattn.stages.babble import babble_ranges_rad
-from jattn.world.nico.model import arm_joints
+from jattn.world.nico.model import ELBOW_JOINTS, arm_joints
 from jattn.world.scene import Scene
 
 SCHEMA = "jattn.reach_model/1"
 SECTIONS = ("run", "world", "babble", "forward_model")
+ELBOW_FLEXION = ELBOW_JOINTS[1]
 
 
 def run(config: Config, babble: Artifact,
@@ -46,14 +47,19 @@ def run(config: Config, babble: Artifact,
     scaling = Scaling.fit_range(lower, upper)
     rng = generator(config.run.seed, "train-reach")
     start = time.perf_counter()
-    candidates = model_selection.select(joint_angles, hand_m, scaling, settings, rng)
+    candidates = model_selection.select(joint_angles, hand_m, scaling, settings, rng,
+                                        settings.families)
     best = candidates[0]
-    model = best.build(settings.mlp_restarts).fit(joint_angles, hand_m, scaling, rng)
+    model = best.build(settings).fit(joint_angles, hand_m, scaling, rng)
     train_s = time.perf_counter() - start
     progress(1, 3)
 
+    readiness = _pointing_readiness(config, best, joint_angles, hand_m, scaling, rng)
     fresh, truth, in_view = fresh_poses(config, settings.fresh_poses, lower, upper, rng)
     fresh_error_mm = np.linalg.norm(model.predict(fresh) - truth, axis=1) * 1000
+    stretched, stretched_truth, _ = fresh_poses(config, settings.fresh_poses, lower, upper, rng,
+                                                np.radians(config.babble.extended_elbow_deg))
+    stretched_error_mm = np.linalg.norm(model.predict(stretched) - stretched_truth, axis=1) * 1000
     progress(2, 3)
     relative = []
     for pose in rng.uniform(lower, upper, size=(settings.jacobian_poses, len(lower))):
@@ -61,16 +67,13 @@ def run(config: Config, babble: Artifact,
         relative.append(np.linalg.norm(model.jacobian(pose) - numeric) / np.linalg.norm(numeric))
     progress(3, 3)
 
-    best_of = {family: next(c for c in candidates if c.family == family) for family in ("rbf", "mlp")}
+    best_of = {family: next(c for c in candidates if c.family == family) for family in settings.families}
     metrics = {
         "model_family": best.family,
-        "model_params": {"rbf": {"width": best.first, "ridge": best.second},
-                         "mlp": {"hidden": int(best.first), "l2": best.second}}[best.family],
+        "model_params": _params(best, model),
         "cv_rmse_mm": best.cv_rmse_mm,
-        "cv_rmse_mm_rbf": best_of["rbf"].cv_rmse_mm,
-        "cv_rmse_mm_mlp": best_of["mlp"].cv_rmse_mm,
-        "cv_median_mm_rbf": best_of["rbf"].cv_median_mm,
-        "cv_median_mm_mlp": best_of["mlp"].cv_median_mm,
+        **{f"cv_rmse_mm_{family}": c.cv_rmse_mm for family, c in best_of.items()},
+        **{f"cv_median_mm_{family}": c.cv_median_mm for family, c in best_of.items()},
         "fk_error_mm_median": float(np.median(fresh_error_mm)),
         "fk_error_mm_p95": float(np.percentile(fresh_error_mm, 95)),
         # Where babbling could have seen the hand (inside both eyes' images) vs elsewhere.
@@ -78,6 +81,10 @@ def run(config: Config, babble: Artifact,
         "fk_error_mm_median_out_of_view": float(np.median(fresh_error_mm[~in_view]))
         if (~in_view).any() else None,
         "fresh_in_view_rate": float(in_view.mean()),
+        # Fresh poses with the elbow near straight, as pointing ends (scoring only).
+        "fk_error_mm_median_extended": float(np.median(stretched_error_mm)),
+        "fk_error_mm_p95_extended": float(np.percentile(stretched_error_mm, 95)),
+        **readiness,
         "jacobian_rel_error": float(np.max(relative)),
         "train_samples": len(joint_angles),
         "train_s": train_s,
@@ -90,24 +97,59 @@ def run(config: Config, babble: Artifact,
     return arrays, metrics
 
 
+def _params(best: model_selection.Candidate, model: ForwardModel) -> dict:
+    if best.family == "mlp":
+        return {"hidden": int(best.first), "l2": best.second}
+    widths = model.width.round(3).tolist()  # one, or one per joint (set by the evidence)
+    return {"width": widths, "ridge": float(model.ridge)}
+
+
+def _pointing_readiness(config: Config, best: model_selection.Candidate, joint_angles: np.ndarray,
+                        hand_m: np.ndarray, scaling: Scaling, rng: np.random.Generator) -> dict:
+    """What Nico itself can tell about pointing from this babbling set: how many babbled poses
+    have the elbow near straight (its joint limit), the chosen model's held-out error there,
+    and the verdict."""
+    settings = config.forward_model
+    straight_rad = arm_joints(config.world.arm)[ELBOW_FLEXION].lower_rad
+    stretch_rad = joint_angles[:, ELBOW_FLEXION] - straight_rad
+    extended = int(np.sum(stretch_rad <= np.radians(config.babble.extended_elbow_deg)))
+    edge = model_selection.edge_rmse_mm(best, joint_angles, hand_m, scaling, settings, rng)
+    issues = model_selection.pointing_support(extended, edge, settings)
+    return {"extended_samples": extended, "edge_rmse_mm": edge,
+            "pointing_support": "poor" if issues else "ok",
+            "warnings": [f"babble.npz is too poor to point from: {issue}; babble more "
+                         "(`jattn babble --samples N`) or over a wider babble.joint_ranges"
+                         for issue in issues]}
+
+
 def fresh_poses(config: Config, count: int, lower: np.ndarray, upper: np.ndarray,
-                rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``count`` random collision-free poses in the babbling range, their true hand positions,
-    and whether the hand centre falls inside both eyes' images from the babbling gaze."""
+                rng: np.random.Generator, elbow_band_rad: float | None = None,
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``count`` random collision-free poses in the babbling range (with the elbow within
+    ``elbow_band_rad`` of straight, if given), their true hand positions, and whether the hand
+    centre falls inside both eyes' images from one of the babbling looks."""
     poses, hands = [], []
+    band_upper = upper.copy()
+    if elbow_band_rad is not None:
+        band_upper[ELBOW_FLEXION] = min(upper[ELBOW_FLEXION], lower[ELBOW_FLEXION] + elbow_band_rad)
     with Scene(config.world) as scene:
-        scene.set_gaze(config.babble.gaze)
-        cameras = [scene.eye_view(side).camera for side in ("left", "right")]
+        cameras = []
+        for gaze in (config.babble.gaze, *config.babble.search_gazes):
+            scene.set_gaze(gaze)
+            cameras.append([scene.eye_view(side).camera for side in ("left", "right")])
         while len(poses) < count:
-            pose = scene.set_arm(rng.uniform(lower, upper))
+            pose = scene.set_arm(rng.uniform(lower, band_upper))
             if scene.arm_collides():
                 continue
             poses.append(pose)
             hands.append(scene.true_hand_position())
     hands = np.array(hands)
-    in_view = np.ones(len(hands), dtype=bool)
-    for camera in cameras:
-        uv, depth = camera.project(hands)
-        inside = np.all((uv >= 0) & (uv <= [camera.width_px - 1, camera.height_px - 1]), axis=1)
-        in_view &= (depth > 0) & inside
+    in_view = np.zeros(len(hands), dtype=bool)
+    for pair in cameras:  # seen from some babbling look: inside both eyes' images
+        in_both = np.ones(len(hands), dtype=bool)
+        for camera in pair:
+            uv, depth = camera.project(hands)
+            inside = np.all((uv >= 0) & (uv <= [camera.width_px - 1, camera.height_px - 1]), axis=1)
+            in_both &= (depth > 0) & inside
+        in_view |= in_both
     return np.array(poses), hands, in_view

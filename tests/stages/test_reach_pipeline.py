@@ -1,6 +1,7 @@
 """The whole DAG on configs/ci.yaml, via the CLI: babble -> train-reach -> point -> reach-curve ->
 collect-headpose -> train-rbfn -> evaluate."""
 
+import re
 import shutil
 
 import numpy as np
@@ -47,8 +48,9 @@ def test_point_at_a_given_target(run_dir, capsys, monkeypatch):
     monkeypatch.chdir(run_dir.parent.parent)
     shutil.copytree(run_dir, run_dir.parent / "given")  # leave the shared run's artifacts be
     assert main(["point", "--config", str(CI_CONFIG), "--run", "given", "--target", "0.1,0.2,0.6"]) == 0
-    out = capsys.readouterr().out
-    assert "target [0.1, 0.2, 0.6]: visual feedback" in out and "elbow cut yes" in out
+    lines = [line for line in capsys.readouterr().out.splitlines() if line.startswith("target [0.1, 0.2, 0.6]")]
+    assert [line.split(": ")[1].split(",")[0] for line in lines] == ["visual feedback", "model only"]
+    assert all(re.search(r"pointing \d+\.\d deg off, elbow cut (yes|no)$", line) for line in lines)
 
 
 @pytest.mark.parametrize("text", ["nan,0,0.5", "0.1,0.2", "a,b,c", "inf,0,0"])
@@ -126,3 +128,17 @@ def test_train_reach_refuses_a_single_babbling_sample(tmp_path, capsys, monkeypa
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "babble.npz has 1 sample" in err[0]
     assert not (tmp_path / "runs" / "ci" / "reach_model.npz").exists()
+
+
+def test_train_reach_warns_when_babbling_never_stretched_the_arm(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    bent = ["--set", "babble.joint_ranges.elbow_flexion_deg=[40,110]", "--samples", "20"]
+    assert main(["babble", *CI, *bent]) == 0
+    capsys.readouterr()
+    assert main(["train-reach", *CI, *bent[:2]]) == 0
+    warnings = [line for line in capsys.readouterr().err.splitlines() if line.startswith("warning: ")]
+    assert warnings and all(line.startswith("warning: babble.npz is too poor to point from: ")
+                            for line in warnings)
+    assert any("only 0 of its poses have the elbow near straight" in line for line in warnings)
+    metrics = load_artifact(tmp_path / "runs" / "ci", "reach_model", train_reach.SCHEMA).metrics
+    assert metrics["pointing_support"] == "poor" and metrics["extended_samples"] == 0
