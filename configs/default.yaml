@@ -100,7 +100,9 @@ forward_model:
   # Pointing support: the chosen model refitted without the straightest-elbow edge_share of the
   # babbled poses and tested on them -- Nico's own estimate of its error where pointing ends.
   # Below pointing_min_extended_samples such poses, or above pointing_max_edge_rmse_mm, train-reach
-  # warns that the set is too poor to point from.
+  # warns that the set is too poor to point from. Calibrated with bench_pointing_seeds.py on
+  # 30-, 60- and 120-sample sets (seeds 0-9, 0-9, 0-29): of the 12 sets above 25 mm, 8 had a
+  # toy misread; of the 38 below, 1 (a 60-sample set). 120-sample sets: 7-15 mm.
   edge_share: 0.2
   pointing_min_extended_samples: 10
   pointing_max_edge_rmse_mm: 25.0

@@ -18,16 +18,20 @@ def triangulate(left: PinholeCamera, right: PinholeCamera, uv_left: np.ndarray,
 
     Returns:
         points (N, 3) in the robot frame (m) and, per point, the larger of the
-        two reprojection errors (px); a point behind either camera gets an
-        infinite error.
+        two reprojection errors (px); a point behind either camera or at infinity
+        (parallel rays) gets an infinite error, and its coordinates mean nothing.
     """
     uv_left = np.atleast_2d(np.asarray(uv_left, dtype=float))
     uv_right = np.atleast_2d(np.asarray(uv_right, dtype=float))
     homogeneous = cv2.triangulatePoints(left.projection, right.projection, uv_left.T, uv_right.T)
-    points = (homogeneous[:3] / homogeneous[3]).T
-    errors = np.zeros(len(points))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        points = (homogeneous[:3] / homogeneous[3]).T
+    finite = np.all(np.isfinite(points), axis=1)
+    points[~finite] = np.nan
+    errors = np.full(len(points), np.inf)
+    errors[finite] = 0.0
     for camera, uv in ((left, uv_left), (right, uv_right)):
-        projected, depth = camera.project(points)
-        err = np.linalg.norm(projected - uv, axis=1)
-        errors = np.maximum(errors, np.where(depth > 0, err, np.inf))
+        projected, depth = camera.project(points[finite])
+        err = np.linalg.norm(projected - uv[finite], axis=1)
+        errors[finite] = np.maximum(errors[finite], np.where(depth > 0, err, np.inf))
     return points, errors
