@@ -18,7 +18,7 @@ SECTION_NAMES := run world babble forward_model point curve caregiver collect rb
 STAMPS := $(foreach name,$(SECTION_NAMES),$(RUNDIR)/.config/$(name).yaml)
 section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 
-.PHONY: all test figures lint bench clean venv FORCE
+.PHONY: all test figures lint bench bench-seeds clean venv FORCE
 
 all: $(RUNDIR)/evaluation.npz $(RUNDIR)/reach_curve.npz figures
 
@@ -79,6 +79,10 @@ bench: $(INSTALLED) $(RUNDIR)/reach_model.npz $(RUNDIR)/rbfn.npz
 	$(BIN)/python benchmarks/bench_perception.py --config $(CONFIG)
 	$(BIN)/python benchmarks/bench_reach.py --config $(CONFIG) --run $(RUN)
 	$(BIN)/python benchmarks/bench_attention.py --config $(CONFIG) --run $(RUN)
+
+# Pointing over 20 babbling seeds (babble -> train-reach -> point each); about 8 min on 2 cores.
+bench-seeds: $(INSTALLED)
+	$(BIN)/python benchmarks/bench_pointing_seeds.py --config $(CONFIG) --seeds 0-19 --jobs 2
 
 clean:
 	rm -rf runs/$(RUN)

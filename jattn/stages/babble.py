@@ -141,7 +141,8 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
         "partial_rate": float(np.mean(partial)),  # kept samples located from the visible rim
         "hand_error_mm_median_partial": float(np.median(error_mm[partial])) if any(partial) else None,
         "hand_error_mm_max_partial": float(np.max(error_mm[partial])) if any(partial) else None,
-        "collision_rate": collisions / (collisions + frames),
+        # Poses redrawn for a collision, of all poses drawn (each clear pose was found or lost).
+        "collision_rate": collisions / (collisions + lost + settings.samples),
         "stereo_frames": frames,
         "unseen_by_reason": unseen,
         "samples_per_s": settings.samples / elapsed,
