@@ -22,10 +22,9 @@ import numpy as np
 
 from jattn.config import ForwardModelConfig
 from jattn.learning.forward_model import EvidenceRBFNet, ForwardModel, MLPNet, RBFNet, Scaling
-from jattn.world.nico.model import ELBOW_JOINTS
+from jattn.world.nico.model import ELBOW_FLEXION
 
 FAMILY_CODES = {"rbf": 0, "mlp": 1, "rbf_ard": 2}
-ELBOW_FLEXION = ELBOW_JOINTS[1]
 
 
 @dataclass(frozen=True)

@@ -35,9 +35,7 @@ import numpy as np
 
 from jattn.config import ControllerConfig as ReachSettings
 from jattn.learning.forward_model import ForwardModel
-from jattn.world.nico.model import ELBOW_JOINTS, SHOULDER_JOINTS
-
-ELBOW_FLEXION = ELBOW_JOINTS[1]
+from jattn.world.nico.model import ELBOW_FLEXION, ELBOW_JOINTS, SHOULDER_JOINTS
 
 
 @dataclass(frozen=True)

@@ -29,10 +29,8 @@ from jattn.errors import InputError
 from jattn.perception.locate import REASONS, Sighting
 from jattn.progress import Progress, no_progress
 from jattn.seeding import generator
-from jattn.world.nico.model import ELBOW_JOINTS
+from jattn.world.nico.model import ELBOW_FLEXION
 from jattn.world.scene import Scene
-
-ELBOW_FLEXION = ELBOW_JOINTS[1]
 
 SCHEMA = "jattn.babble/1"
 SECTIONS = ("run", "world", "babble")

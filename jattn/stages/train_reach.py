@@ -19,12 +19,11 @@ from jattn.learning.forward_model import ForwardModel, Scaling, finite_differenc
 from jattn.progress import Progress, no_progress
 from jattn.seeding import generator
 from jattn.stages.babble import babble_ranges_rad
-from jattn.world.nico.model import ELBOW_JOINTS, arm_joints
+from jattn.world.nico.model import ELBOW_FLEXION, arm_joints
 from jattn.world.scene import Scene
 
 SCHEMA = "jattn.reach_model/1"
 SECTIONS = ("run", "world", "babble", "forward_model")
-ELBOW_FLEXION = ELBOW_JOINTS[1]
 
 
 def run(config: Config, babble: Artifact,

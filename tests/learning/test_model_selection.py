@@ -6,7 +6,8 @@ import pytest
 from jattn.config import ForwardModelConfig
 from jattn.learning import model_selection
 from jattn.learning.forward_model import Scaling
-from jattn.learning.model_selection import ELBOW_FLEXION, edge_split, pointing_support
+from jattn.learning.model_selection import edge_split, pointing_support
+from jattn.world.nico.model import ELBOW_FLEXION
 
 
 def _arm(theta):

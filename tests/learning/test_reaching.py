@@ -2,8 +2,9 @@ import numpy as np
 import pytest
 
 from jattn.config import ControllerConfig, GazeConfig
-from jattn.learning.reaching import ELBOW_FLEXION, damped_pseudo_inverse, reach
+from jattn.learning.reaching import damped_pseudo_inverse, reach
 from jattn.stages.point import blind, pointing_angle_deg
+from jattn.world.nico.model import ELBOW_FLEXION
 from jattn.world.scene import Scene
 
 LOWER = np.radians([0, -45, -40, 0, -60, -20])

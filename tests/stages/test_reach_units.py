@@ -5,8 +5,9 @@ import pytest
 
 from jattn.config import BabbleConfig
 from jattn.errors import InputError
-from jattn.stages.babble import ELBOW_FLEXION, draw_pose
+from jattn.stages.babble import draw_pose
 from jattn.stages.point import far_targets
+from jattn.world.nico.model import ELBOW_FLEXION
 
 LOWER = np.radians([0, -45, -40, 0, -60, -20])
 UPPER = np.radians([95, 50, 60, 110, 60, 25])

@@ -70,6 +70,7 @@ ARM_JOINTS: tuple[tuple[str, float, float], ...] = (
 # The two "elbow" joints dropped from the Jacobian when pointing (paper eq. 3), and the two
 # shoulder joints that then aim the stretched arm.
 ELBOW_JOINTS = (2, 3)
+ELBOW_FLEXION = ELBOW_JOINTS[1]  # 0 = straight (its lower limit): where pointing happens
 SHOULDER_JOINTS = (0, 1)
 
 
