@@ -91,10 +91,10 @@ forward_model:
   # (perceived) hand positions. Widths are in joint-range units (each joint scaled to [-1, 1]).
   # Families: rbf (one width for all joints, from the grid below), rbf_ard (one width per
   # joint, set with the ridge by the marginal likelihood: the GP view of the same network) and
-  # mlp. The MLP is left out by default: its CV error matches the RBF nets', but where pointing
-  # ends (the edge of the babbled range) it extrapolated wildly whenever it won -- 100-400 mm
-  # off, pointing 50-70 deg wrong in 1-4 of 10 seeds -- where an RBF net falls back toward the
-  # mean away from its data (measured, issue 9).
+  # mlp. The MLP is left out by default: against the one-width net it won CV on 1-4 seeds in
+  # 10 and each time extrapolated wildly where pointing ends (the edge of the babbled range:
+  # 100-400 mm off, pointing 50-70 deg wrong) where an RBF net falls back toward the mean
+  # away from its data; against rbf_ard it won on none of 10 (measured, issue 9).
   families: [rbf, rbf_ard]
   folds: 5
   # Pointing support: the chosen model refitted without the straightest-elbow edge_share of the
