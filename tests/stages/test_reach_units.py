@@ -3,11 +3,13 @@
 import numpy as np
 import pytest
 
-from jattn.config import BabbleConfig
+from jattn.config import BabbleConfig, load_config
 from jattn.errors import InputError
-from jattn.stages.babble import draw_pose
+from jattn.stages.babble import draw_pose, look_for_hand
 from jattn.stages.point import far_targets
 from jattn.world.nico.model import ELBOW_FLEXION
+from jattn.world.scene import Scene
+from tests.conftest import DEFAULT_CONFIG
 
 LOWER = np.radians([0, -45, -40, 0, -60, -20])
 UPPER = np.radians([95, 50, 60, 110, 60, 25])
@@ -49,3 +51,16 @@ def test_far_targets_lie_beyond_reach_in_front_and_not_under_the_table():
 def test_far_targets_refuse_a_table_above_the_shoulder():
     with pytest.raises(InputError, match="world.table.top_y_m"):
         far_targets(np.array([0.12, 0.11, -0.07]), 5, (0.45, 0.9), 0.05, np.random.default_rng(0))
+
+
+def test_babbling_looks_around_for_a_hand_the_first_look_misses():
+    """The arm stretched across the body: out of the first look's view, found by a search look."""
+    config = load_config(DEFAULT_CONFIG)
+    with Scene(config.world) as scene:
+        scene.set_arm(np.radians([75.0, -40.0, 0.0, 5.0, 0.0, 0.0]))
+        first_only, _, missed = look_for_hand(scene, (config.babble.gaze,))
+        assert not first_only.seen and missed == [first_only.reason]
+        looks = (config.babble.gaze, *config.babble.search_gazes)
+        found, index, missed = look_for_hand(scene, looks)
+        assert found.seen and index > 0 and len(missed) == index
+        assert np.linalg.norm(found.position - scene.true_hand_position()) < 0.005
