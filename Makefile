@@ -13,14 +13,16 @@ COMMON := --config $(CONFIG) --run $(RUN)
 SOURCES := $(shell find jattn -name '*.py' 2>/dev/null)
 # Config enters per section: $(RUNDIR)/.config/<section>.yaml is rewritten only when that
 # section's resolved values change, so editing one section reruns only the stages that read it
-# and those downstream of them.
-SECTION_NAMES := run world babble forward_model point curve caregiver collect rbfn evaluate render
+# and those downstream of them. The per-stage rules, SECTION_NAMES and STAGE_TARGETS come from
+# the stage registry (jattn/registry.py) through stages.mk.
+include stages.mk
+.DEFAULT_GOAL := all
 STAMPS := $(foreach name,$(SECTION_NAMES),$(RUNDIR)/.config/$(name).yaml)
 section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 
-.PHONY: all test figures lint bench bench-seeds clean venv FORCE
+.PHONY: all test figures lint bench bench-seeds registry clean venv FORCE
 
-all: $(RUNDIR)/evaluation.npz $(RUNDIR)/reach_curve.npz figures
+all: $(STAGE_TARGETS)
 
 venv: $(INSTALLED)
 
@@ -34,46 +36,20 @@ $(INSTALLED): pyproject.toml
 $(STAMPS) &: FORCE $(INSTALLED)
 	+@$(BIN)/python -m jattn.sections $(CONFIG) $(RUNDIR)
 
-$(RUNDIR)/babble.npz: $(call section,run world babble) $(SOURCES) $(INSTALLED)
-	$(JATTN) babble $(COMMON)
+# After a change to the registry: `make registry` rewrites stages.mk (a test checks it is current).
+registry: $(INSTALLED)
+	$(BIN)/python -m jattn.registry makefile > stages.mk
 
-$(RUNDIR)/reach_model.npz: $(RUNDIR)/babble.npz $(call section,run world babble forward_model) $(SOURCES)
-	$(JATTN) train-reach $(COMMON)
-
-# Also writes figures/fig2*.png.
-$(RUNDIR)/pointing.npz: $(RUNDIR)/reach_model.npz $(call section,run world point) $(SOURCES)
-	$(JATTN) point $(COMMON)
-
-# Also writes figures/fig4.png and fig5.png.
-$(RUNDIR)/headpose.npz: $(RUNDIR)/pointing.npz $(RUNDIR)/reach_model.npz \
-		$(call section,run world point caregiver collect) $(SOURCES)
-	$(JATTN) collect-headpose $(COMMON)
-
-# Also writes figures/fig6.png.
-$(RUNDIR)/rbfn.npz: $(RUNDIR)/headpose.npz $(call section,run rbfn) $(SOURCES)
-	$(JATTN) train-rbfn $(COMMON)
-
-# Also writes figures/fig7.png and report.md (which reads every artifact above).
-$(RUNDIR)/evaluation.npz: $(RUNDIR)/rbfn.npz $(RUNDIR)/headpose.npz $(RUNDIR)/reach_model.npz \
-		$(RUNDIR)/pointing.npz $(RUNDIR)/babble.npz \
-		$(call section,run world point caregiver rbfn evaluate) $(SOURCES)
-	$(JATTN) evaluate $(COMMON)
-
-# Babbles on its own (up to curve.budgets' largest, per seed); also writes figures/reach_curve.png.
-$(RUNDIR)/reach_curve.npz: $(call section,run world babble forward_model point curve) $(SOURCES)
-	$(JATTN) reach-curve $(COMMON)
-
-figures: $(RUNDIR)/figures/observer.png
-
-$(RUNDIR)/figures/observer.png: $(call section,run world render) $(SOURCES)
-	$(JATTN) render $(COMMON)
+figures: $(TARGET_render)
 
 test: $(INSTALLED)
 	$(BIN)/python -m pytest -q
 	$(BIN)/ruff check jattn tests benchmarks
+	$(BIN)/lint-imports
 
 lint: $(INSTALLED)
 	$(BIN)/ruff check jattn tests benchmarks
+	$(BIN)/lint-imports
 
 bench: $(INSTALLED) $(RUNDIR)/reach_model.npz $(RUNDIR)/rbfn.npz
 	$(BIN)/python benchmarks/bench_perception.py --config $(CONFIG)

@@ -16,11 +16,13 @@ import time
 from pathlib import Path
 
 from jattn.artifacts import load_artifact
+from jattn.artifacts.headpose import Samples, mixed_training_rows
 from jattn.config import load_config
+from jattn.core.seeding import generator
 from jattn.evaluation import closed_loop
-from jattn.evaluation.protocols import Samples, mixed_training_rows, same_subject_split, train_on
+from jattn.evaluation.protocols import same_subject_split
+from jattn.learning.attention import networks_from_arrays, train_on
 from jattn.learning.rbfn import RBFNetworkRegressor
-from jattn.seeding import generator
 from jattn.stages import collect_headpose, train_rbfn, train_reach
 
 
@@ -53,7 +55,7 @@ def main() -> None:
     select_mixed = _best_of(3, lambda: train_on(samples, mixed, config.rbfn, rng))
     network = RBFNetworkRegressor(spread=0.1, goal=0.0).fit(X, y)
     predict = _best_of(20, lambda: network.predict(samples.head_pose[:1]))
-    networks = train_rbfn.networks_from_arrays(load_artifact(run_dir, "rbfn", train_rbfn.SCHEMA).arrays)
+    networks = networks_from_arrays(load_artifact(run_dir, "rbfn", train_rbfn.SCHEMA).arrays)
     model = load_artifact(run_dir, "reach_model", train_reach.SCHEMA).arrays
     began = time.perf_counter()
     trials = closed_loop.run(config, headpose, networks, model, args.trials, rng)

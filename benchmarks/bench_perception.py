@@ -15,10 +15,12 @@ from pathlib import Path
 
 import numpy as np
 
-from jattn.config import GazeConfig, load_config
+from jattn.config import load_config
 from jattn.perception.blobs import hue_of, to_hsv
 from jattn.perception.locate import locate_ball
+from jattn.robot.robot import EYES, Robot
 from jattn.stages import babble
+from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
 
 
@@ -39,10 +41,15 @@ def main() -> None:
     config = load_config(args.config)
     world = config.world
     with Scene(world) as scene:
-        scene.set_gaze(GazeConfig(neck_pitch_deg=30.0))
-        scene.set_arm(np.radians(config.render.arm_deg))
-        render_ms = _median_ms(scene.render_eyes, args.repeats)
-        images, cameras = scene.render_eyes()
+        robot = Robot(scene, config)
+        robot.look(Gaze().turned(neck_pitch=30.0))
+        robot.pose_arm(np.radians(config.render.arm_deg))
+
+        def render_eyes():
+            return [scene.render_view(scene.eye_view(side)) for side in EYES]
+
+        render_ms = _median_ms(render_eyes, args.repeats)
+        images, cameras = render_eyes(), robot.cameras()
         targets = [(hue_of(t.rgb), t.radius_m) for t in world.toys.values()]
         targets.append((hue_of(world.hand_marker.right_rgb), world.hand_marker.radius_m))
 

@@ -17,12 +17,11 @@ from pathlib import Path
 import numpy as np
 
 from jattn.artifacts import load_artifact
-from jattn.config import GazeConfig, load_config
-from jattn.learning.forward_model import model_from_arrays
-from jattn.learning.reaching import reach
-from jattn.seeding import generator
-from jattn.stages import point, train_reach
-from jattn.world.gaze import look_at
+from jattn.config import load_config
+from jattn.core.seeding import generator
+from jattn.evaluation.arm_poses import random_poses
+from jattn.robot.robot import Arm, Robot
+from jattn.stages import train_reach
 from jattn.world.scene import Scene
 
 
@@ -34,25 +33,23 @@ def main() -> None:
     args = parser.parse_args()
     config = load_config(args.config)
     artifact = load_artifact(Path("runs") / args.run, "reach_model", train_reach.SCHEMA)
-    model = model_from_arrays(artifact.arrays)
-    lower, upper = artifact.arrays["joint_lower_rad"], artifact.arrays["joint_upper_rad"]
-    start = np.radians(config.point.start_deg)
+    arm = Arm.from_arrays(artifact.arrays)
     rng = generator(0, "bench-reach")
     times = {"model-only reach": [], "visual-feedback reach": [], "jacobian": [], "pybullet ik": []}
     ticks = {"model-only reach": [], "visual-feedback reach": []}
     with Scene(config.world) as scene:
-        targets = point.reachable_targets(scene, args.targets, lower, upper, rng)
+        robot = Robot(scene, config, arm)
+        _, targets = random_poses(scene, args.targets, arm.lower_rad, arm.upper_rad, rng)
         for target in targets:
-            look_at(scene, target, GazeConfig(eye_pitch_deg=config.point.eye_pitch_deg))
-            for name, move in (("model-only reach", point.blind(scene)),
-                               ("visual-feedback reach", point.seeing(scene))):
+            robot.look_at(target)
+            for name, seeing in (("model-only reach", False), ("visual-feedback reach", True)):
                 began = time.perf_counter()
-                result = reach(model, target, start, lower, upper, move, config.point.controller)
+                result = robot.reach(target, seeing)
                 times[name].append(time.perf_counter() - began)
                 ticks[name].append(result.ticks)
             began = time.perf_counter()
             for _ in range(100):
-                model.jacobian(start)
+                arm.model.jacobian(robot.rest_rad)
             times["jacobian"].append((time.perf_counter() - began) / 100)
             began = time.perf_counter()
             scene.ik_peer(target, config.point.ik_iterations)

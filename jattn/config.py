@@ -10,6 +10,7 @@ checked exactly like file values.
 from __future__ import annotations
 
 import dataclasses
+import re
 import types
 import typing
 from dataclasses import dataclass, field
@@ -18,7 +19,7 @@ from typing import Any, Literal
 
 import yaml
 
-from jattn.errors import InputError
+from jattn.core.errors import InputError
 
 
 def _range(*, ge: float | None = None, gt: float | None = None, le: float | None = None,
@@ -176,7 +177,7 @@ class PointConfig:
 class CurveConfig:
     """``reach-curve``: forward-model and reaching error against the babbling budget."""
 
-    budgets: tuple[int, ...] = _range(ge=2, default=(15, 30, 60, 120, 240, 480))
+    budgets: tuple[int, ...] = _range(ge=2, min_length=1, default=(15, 30, 60, 120, 240, 480))
     family: Literal["rbf", "rbf_ard"] = "rbf_ard"
     seeds: int = _range(ge=1, le=100, default=3)
     reach_targets: int = _range(ge=1, le=10_000, default=10)
@@ -327,8 +328,35 @@ def load_config(path: Path, overrides: list[str] | None = None,
     if seed is not None:
         raw.setdefault("run", {})["seed"] = seed
     if run is not None:
+        if not RUN_NAME.fullmatch(run):
+            raise InputError(f"--run {run!r}: {RUN_NAME_RULE}")
         raw.setdefault("run", {})["name"] = run
-    return _build(Config, raw, "", path)
+    config = _build(Config, raw, "", path)
+    _check_together(config, path)
+    return config
+
+
+RUN_NAME = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9._-]*")
+RUN_NAME_RULE = ("a run is one plain folder name under runs/: letters, digits, '-', '_' and '.', "
+                 "not starting with '.'")
+
+
+def _check_together(config: Config, path: Path) -> None:
+    """The checks that involve more than one key (or a whole mapping), naming each key."""
+    problems = []
+    if not RUN_NAME.fullmatch(config.run.name):
+        problems.append(f"run.name {config.run.name!r}: {RUN_NAME_RULE}")
+    if not config.world.toys:
+        problems.append("world.toys is empty: Nico needs at least one toy to point at")
+    camera = config.world.camera
+    if not camera.near_m < camera.far_m:
+        problems.append(f"world.camera.near_m ({camera.near_m:g}) must be below world.camera.far_m "
+                        f"({camera.far_m:g})")
+    low, high = config.point.far_distance_m
+    if not low < high:
+        problems.append(f"point.far_distance_m must be an increasing pair, got [{low:g}, {high:g}]")
+    if problems:
+        raise InputError(f"{path}: {problems[0]}")
 
 
 def _read(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:

@@ -17,7 +17,7 @@ import yaml
 
 from jattn.artifacts import atomic_write_bytes
 from jattn.config import Config, load_config
-from jattn.errors import InputError
+from jattn.core.errors import InputError
 
 
 def stamp(config_path: Path, run_dir: Path) -> list[Path]:

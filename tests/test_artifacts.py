@@ -1,9 +1,12 @@
+import os
+import stat
+
 import numpy as np
 import pytest
 import yaml
 
-from jattn.artifacts import load_artifact, npz_bytes, write_artifact
-from jattn.errors import InputError
+from jattn.artifacts import atomic_write_bytes, load_artifact, npz_bytes, write_artifact
+from jattn.core.errors import InputError
 
 
 def _write(run_dir, name="babble", inputs=None, value=1.0):
@@ -32,7 +35,7 @@ def test_npz_bytes_depend_on_data_only():
 
 def test_missing_is_refused(tmp_path):
     with pytest.raises(InputError, match=r"babble.npz not found; run `jattn babble` first"):
-        load_artifact(tmp_path, "babble", "jattn.babble/1")
+        load_artifact(tmp_path, "babble", "jattn.babble/1", rerun="jattn babble")
 
 
 def test_corrupt_npz_is_refused(tmp_path):
@@ -41,7 +44,7 @@ def test_corrupt_npz_is_refused(tmp_path):
     data[-10] ^= 0xFF
     path.write_bytes(bytes(data))
     with pytest.raises(InputError, match="corrupt"):
-        load_artifact(tmp_path, "babble", "jattn.babble/1")
+        load_artifact(tmp_path, "babble", "jattn.babble/1", rerun="jattn babble")
 
 
 def test_unknown_schema_major_is_refused(tmp_path):
@@ -51,7 +54,7 @@ def test_unknown_schema_major_is_refused(tmp_path):
     meta["schema"] = "jattn.babble/2"
     header.write_text(yaml.safe_dump(meta))
     with pytest.raises(InputError, match="schema jattn.babble/2, this jattn reads jattn.babble/1"):
-        load_artifact(tmp_path, "babble", "jattn.babble/1")
+        load_artifact(tmp_path, "babble", "jattn.babble/1", rerun="jattn babble")
 
 
 def test_wrong_schema_name_and_broken_header_are_refused(tmp_path):
@@ -60,7 +63,7 @@ def test_wrong_schema_name_and_broken_header_are_refused(tmp_path):
         load_artifact(tmp_path, "babble", "jattn.pointing/1")
     (tmp_path / "babble.yaml").write_text("schema: [unclosed\n")
     with pytest.raises(InputError, match="not valid YAML"):
-        load_artifact(tmp_path, "babble", "jattn.babble/1")
+        load_artifact(tmp_path, "babble", "jattn.babble/1", rerun="jattn babble")
 
 
 def test_stale_input_is_refused(tmp_path):
@@ -69,7 +72,7 @@ def test_stale_input_is_refused(tmp_path):
     load_artifact(tmp_path, "reach_model", "jattn.reach_model/1")  # fresh: fine
     _write(tmp_path, value=2.0)  # babble rerun with other data
     with pytest.raises(InputError, match=r"stale: babble.npz changed.*rerun `jattn train-reach`"):
-        load_artifact(tmp_path, "reach_model", "jattn.reach_model/1")
+        load_artifact(tmp_path, "reach_model", "jattn.reach_model/1", rerun="jattn train-reach")
 
 
 def test_artifact_made_with_another_config_section_is_stale(tmp_path):
@@ -77,3 +80,18 @@ def test_artifact_made_with_another_config_section_is_stale(tmp_path):
     load_artifact(tmp_path, "babble", "jattn.babble/1", config={"babble": {"samples": 3}})
     with pytest.raises(InputError, match="another `babble` config section"):
         load_artifact(tmp_path, "babble", "jattn.babble/1", config={"babble": {"samples": 4}})
+
+
+def test_written_files_follow_the_umask_not_the_temporary_files_0600(tmp_path):
+    old = os.umask(0o022)
+    try:
+        path = _write(tmp_path)
+        figure = tmp_path / "figures" / "f.png"
+        atomic_write_bytes(figure, b"png")
+        os.umask(0o077)
+        private = _write(tmp_path / "private")
+    finally:
+        os.umask(old)
+    for written in (path, path.with_suffix(".yaml"), figure):
+        assert stat.S_IMODE(written.stat().st_mode) == 0o644, written
+    assert stat.S_IMODE(private.stat().st_mode) == 0o600

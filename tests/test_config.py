@@ -1,7 +1,7 @@
 import pytest
 
 from jattn.config import load_config
-from jattn.errors import InputError
+from jattn.core.errors import InputError
 from tests.conftest import CI_CONFIG, DEFAULT_CONFIG
 
 
@@ -70,7 +70,8 @@ def test_bad_overrides(override, expected):
 
 
 def test_extends_merges_section_by_section(tmp_path):
-    (tmp_path / "base.yaml").write_text("babble: {samples: 9, max_attempts_per_sample: 4}\n")
+    (tmp_path / "base.yaml").write_text(f"extends: {DEFAULT_CONFIG}\n"
+                                        "babble: {samples: 9, max_attempts_per_sample: 4}\n")
     child = _write(tmp_path, "extends: base.yaml\nbabble: {samples: 3}\n")
     config = load_config(child)
     assert (config.babble.samples, config.babble.max_attempts_per_sample) == (3, 4)
@@ -90,3 +91,29 @@ def test_extends_loops_and_missing_bases_are_refused(tmp_path):
     child = _write(tmp_path, "extends: nowhere.yaml\n")
     with pytest.raises(InputError, match=r"nowhere.yaml not found \(extended by"):
         load_config(child)
+
+
+@pytest.mark.parametrize("override", ["world.toys={}", "world.camera.near_m=5"])
+def test_keys_that_only_make_sense_together_are_checked_together(tmp_path, override):
+    with pytest.raises(InputError) as error:
+        load_config(DEFAULT_CONFIG, overrides=[override])
+    message = str(error.value)
+    assert str(DEFAULT_CONFIG) in message
+    if "near_m" in override:
+        assert "world.camera.near_m (5) must be below world.camera.far_m (3)" in message
+    else:
+        assert "world.toys is empty" in message
+
+
+@pytest.mark.parametrize("name", ["../../x", "a/b", ".hidden", "", "x y", "/abs"])
+def test_a_run_name_is_one_plain_folder_name(tmp_path, name):
+    with pytest.raises(InputError, match=r"--run .*one plain folder name under runs/"):
+        load_config(DEFAULT_CONFIG, run=name)
+    path = _write(tmp_path, f"extends: {DEFAULT_CONFIG}\nrun:\n  name: '{name}'\n")
+    with pytest.raises(InputError, match=r"run.name .*one plain folder name"):
+        load_config(path)
+
+
+def test_plain_run_names_are_fine():
+    for name in ("default", "delay3", "ci-2", "seed_7.b"):
+        assert load_config(DEFAULT_CONFIG, run=name).run.name == name

@@ -35,9 +35,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import logsumexp
 
+from jattn.artifacts.headpose import extraction_frame
 from jattn.config import CaregiverConfig
-from jattn.stages.collect_headpose import extraction_frame
-from jattn.timing import FRAME_S
+from jattn.core.timing import FRAME_S
 from jattn.world import subjects as behaviour
 
 BANDWIDTHS_RAD = (0.002, 0.005, 0.01, 0.02)  # 0.1-1.1 deg

@@ -8,7 +8,10 @@ from pathlib import Path
 import numpy as np
 
 from jattn.artifacts import Artifact
+from jattn.artifacts.rbfn import MIXED, training_rows
+from jattn.config import Config
 from jattn.figures.plots import pyplot, save
+from jattn.figures.report import load_paper
 
 
 def _toy_colours(headpose: Artifact) -> list:
@@ -20,8 +23,6 @@ def _toy_colours(headpose: Artifact) -> list:
 def fig6(headpose: Artifact, rbfn: Artifact, path: Path) -> Path:
     """The first two head-pose components of L, of P (or the first two subjects) and of the
     mixed training set, each sample shaded by the toy Nico pointed at (paper Fig. 6a-c)."""
-    from jattn.stages.train_rbfn import MIXED, training_rows
-
     arrays = headpose.arrays
     names = [str(name) for name in arrays["subject_names"]]
     shown = [name for name in ("L", "P") if name in names] or names[:2]
@@ -105,3 +106,17 @@ def fig8(evaluation: Artifact, samples: int, paper: dict, path: Path) -> Path:
     axis.legend(fontsize=7, loc="lower right")
     axis.set_title("Fig. 8: how much experience joint attention takes", fontsize=10)
     return save(figure, path)
+
+
+def draw_networks(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[Path]:
+    """The ``train-rbfn`` stage's figure: Fig. 6."""
+    return [fig6(artifacts["headpose"], artifacts["rbfn"], run_dir / "figures" / "fig6.png")]
+
+
+def draw_evaluation(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[Path]:
+    """The ``evaluate`` stage's figures: Figs 7 and 8 (the samples counted as collected)."""
+    headpose, evaluation, folder = artifacts["headpose"], artifacts["evaluation"], run_dir / "figures"
+    per_subject = headpose.meta["config"]["collect"]["samples_per_subject"]
+    total_samples = artifacts["babble"].metrics["samples"] + per_subject
+    return [fig7(headpose, evaluation, folder / "fig7.png"),
+            fig8(evaluation, total_samples, load_paper(), folder / "fig8.png")]

@@ -8,10 +8,10 @@ import cv2
 import numpy as np
 
 from jattn.artifacts import Artifact
-from jattn.config import Config, GazeConfig
+from jattn.artifacts.pointing import TOY, final_poses
+from jattn.config import Config
 from jattn.figures.images import label, write_png
-from jattn.stages.point import TOY
-from jattn.world.nico.model import HEAD_JOINTS
+from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
 
 
@@ -19,15 +19,12 @@ def render(config: Config, pointing: Artifact, figures_dir: Path) -> list[Path]:
     """``fig2_<toy>.png`` per toy and ``fig2.png``, all toys in a 2 x 3 grid (Fig. 2's labels)."""
     arrays, settings = pointing.arrays, config.render
     names = list(config.world.toys)
-    starts = arrays["trajectory_start"]
     paths, tiles = [], []
-    with Scene(config.world) as scene:
-        for record in np.flatnonzero((arrays["kind"] == TOY) & (arrays["feedback"] == 1)):
+    records = np.flatnonzero((arrays["kind"] == TOY) & (arrays["feedback"] == 1))
+    with Scene(config.world) as scene:  # the renderer, to draw the recorded poses
+        for record, final_pose in zip(records, final_poses(arrays, records), strict=True):
             name = names[int(arrays["toy"][record])]
-            final_pose = arrays["trajectory_joint_angles"][starts[record + 1] - 1]
-            gaze = dict(zip((f"{spec.name}_deg" for spec in HEAD_JOINTS), arrays["gaze_deg"][record],
-                            strict=True))
-            scene.set_gaze(GazeConfig(**{k: float(v) for k, v in gaze.items()}))
+            scene.set_gaze(Gaze(tuple(float(v) for v in arrays["gaze_deg"][record])))
             scene.set_arm(final_pose)
             image = scene.observer_image(settings.fig2_eye_m, settings.fig2_target_m,
                                          settings.width_px, settings.height_px)
@@ -41,3 +38,8 @@ def render(config: Config, pointing: Artifact, figures_dir: Path) -> list[Path]:
     rows = [np.hstack(tiles[i:i + 3]) for i in range(0, len(tiles), 3)]
     paths.append(write_png(figures_dir / "fig2.png", np.vstack(rows)))
     return paths
+
+
+def draw(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[Path]:
+    """The ``point`` stage's figures."""
+    return render(config, artifacts["pointing"], run_dir / "figures")

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from jattn.artifacts import Artifact
+from jattn.config import Config
 from jattn.figures.plots import pyplot, save
 
 
@@ -43,3 +44,8 @@ def render(curve: Artifact, path: Path) -> Path:
     axis.legend(fontsize=8)
     axis.grid(True, which="both", alpha=0.3)
     return save(figure, path)
+
+
+def draw(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[Path]:
+    """The ``reach-curve`` stage's figure."""
+    return [render(artifacts["reach_curve"], run_dir / "figures" / "reach_curve.png")]

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from jattn.artifacts import Artifact
+from jattn.config import Config
 from jattn.figures.plots import pyplot, save
 from jattn.learning.social_delay import box_filter, head_speed_deg_s
 
@@ -68,3 +69,10 @@ def fig5(headpose: Artifact, path: Path, paper_mean_s: float = 2.08, paper_sd_s:
     axis.legend(fontsize=7)
     axis.set_title("Fig. 5: response delays", fontsize=10)
     return save(figure, path)
+
+
+def draw(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[Path]:
+    """The ``collect-headpose`` stage's figures: Figs 4 and 5."""
+    headpose, folder = artifacts["headpose"], run_dir / "figures"
+    return [fig4(headpose, folder / "fig4.png", config.collect.box_filter_frames),
+            fig5(headpose, folder / "fig5.png")]

@@ -13,7 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jattn.learning.rbfn import RBFNetworkRegressor, fit_goal_path
+from jattn.artifacts.headpose import Samples
+from jattn.config import RbfnConfig
+from jattn.learning.rbfn import RBFNetworkRegressor, fit_goal_path, restore
 
 
 def nearest_toy(positions_m: np.ndarray, toys_m: np.ndarray) -> np.ndarray:
@@ -59,3 +61,26 @@ def select_spread_goal(head_pose: np.ndarray, target_m: np.ndarray, toys_m: np.n
     network = RBFNetworkRegressor(spread=spreads[i], goal=goals[j], max_units=max_units).fit(
         head_pose, target_m)
     return Selection(float(spreads[i]), float(goals[j]), network, accuracy, mse)
+
+
+def train_on(samples: Samples, rows: np.ndarray, settings: RbfnConfig,
+             rng: np.random.Generator) -> Selection:
+    """The RBFN for these training rows, (spread, goal) chosen by CV within them alone."""
+    return select_spread_goal(samples.head_pose[rows], samples.target_m[rows], samples.toys_m,
+                              settings.spreads, settings.goals, settings.folds, rng, settings.max_units)
+
+
+def predict_toy(network: RBFNetworkRegressor, samples: Samples, rows: np.ndarray) -> np.ndarray:
+    """The toy each head pose is taken to look at: the nearest perceived toy to the prediction."""
+    return nearest_toy(network.predict(samples.head_pose[rows]), samples.toys_m)
+
+
+def networks_from_arrays(arrays: dict[str, np.ndarray]) -> dict[str, RBFNetworkRegressor]:
+    """The networks of an ``rbfn`` artifact by name."""
+    units, networks = arrays["unit_start"], {}
+    for k, name in enumerate(arrays["network_name"]):
+        part = slice(units[k], units[k + 1])
+        networks[str(name)] = restore(arrays["network_spread"][k], arrays["network_goal"][k],
+                                      arrays["centers"][part], arrays["weights"][part],
+                                      arrays["intercept"][k])
+    return networks

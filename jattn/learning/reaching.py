@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jattn.config import ControllerConfig as ReachSettings
+from jattn.config import ControllerConfig
 from jattn.learning.forward_model import ForwardModel
 from jattn.world.nico.model import ELBOW_FLEXION, ELBOW_JOINTS, SHOULDER_JOINTS
 
@@ -72,7 +72,7 @@ def damped_pseudo_inverse(jacobian: np.ndarray, singular_threshold: float,
 
 def reach(model: ForwardModel, target_m: np.ndarray, start_rad: np.ndarray, lower_rad: np.ndarray,
           upper_rad: np.ndarray, move: Callable[[np.ndarray], np.ndarray | None],
-          settings: ReachSettings | None = None) -> ReachResult:
+          settings: ControllerConfig | None = None) -> ReachResult:
     """Reach for (or, beyond reach, point at) ``target_m`` (robot frame) from ``start_rad``.
 
     Args:
@@ -84,7 +84,7 @@ def reach(model: ForwardModel, target_m: np.ndarray, start_rad: np.ndarray, lowe
             it, or None when unseen (always None for reaching without visual feedback).
         settings: gains and stopping rules.
     """
-    settings = settings or ReachSettings()
+    settings = settings or ControllerConfig()
     theta = np.clip(np.asarray(start_rad, dtype=float), lower_rad, upper_rad)
     active = np.ones(len(theta), dtype=bool)
     trajectory, estimates, seen_flags, distances = [], [], [], []
@@ -123,7 +123,7 @@ def reach(model: ForwardModel, target_m: np.ndarray, start_rad: np.ndarray, lowe
                        cut_tick, converged)
 
 
-def _at_rest(trajectory: list[np.ndarray], cut_tick: int, settings: ReachSettings) -> bool:
+def _at_rest(trajectory: list[np.ndarray], cut_tick: int, settings: ControllerConfig) -> bool:
     """The stretched arm has stopped swinging: the mean shoulder angles of the last
     ``stall_ticks`` ticks differ by less than ``settle_rad`` from those of the ticks before.
 
@@ -138,7 +138,7 @@ def _at_rest(trajectory: list[np.ndarray], cut_tick: int, settings: ReachSetting
     return bool(np.abs(recent - before).max() < settings.settle_rad)
 
 
-def _stalled(distances: list[float], settings: ReachSettings) -> bool:
+def _stalled(distances: list[float], settings: ControllerConfig) -> bool:
     """Less than ``stall_m`` of progress toward the target over the last ``stall_ticks``."""
     if len(distances) <= settings.stall_ticks:
         return False
@@ -146,7 +146,7 @@ def _stalled(distances: list[float], settings: ReachSettings) -> bool:
 
 
 def _step(model: ForwardModel, theta: np.ndarray, error: np.ndarray, active: np.ndarray,
-          settings: ReachSettings) -> np.ndarray:
+          settings: ControllerConfig) -> np.ndarray:
     jacobian = model.jacobian(theta)[:, active]
     delta = np.zeros(len(theta))
     delta[active] = settings.gain * damped_pseudo_inverse(
@@ -159,7 +159,7 @@ def _step(model: ForwardModel, theta: np.ndarray, error: np.ndarray, active: np.
 
 def _respect_limits(model: ForwardModel, theta: np.ndarray, error: np.ndarray, active: np.ndarray,
                     step: np.ndarray, lower_rad: np.ndarray, upper_rad: np.ndarray,
-                    settings: ReachSettings) -> np.ndarray:
+                    settings: ControllerConfig) -> np.ndarray:
     """Re-solve without the joints that sit on a limit and are pushed into it.
 
     Clipping alone would waste the share of the motion assigned to a blocked joint;
@@ -178,6 +178,6 @@ def _respect_limits(model: ForwardModel, theta: np.ndarray, error: np.ndarray, a
     return step
 
 
-def _elbow_extended(theta: np.ndarray, lower_rad: np.ndarray, settings: ReachSettings) -> bool:
+def _elbow_extended(theta: np.ndarray, lower_rad: np.ndarray, settings: ControllerConfig) -> bool:
     """Elbow flexion within ``extension_tolerance_rad`` of full extension (its lower limit)."""
     return bool(theta[ELBOW_FLEXION] - lower_rad[ELBOW_FLEXION] <= settings.extension_tolerance_rad)

@@ -18,13 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from jattn.timing import FRAME_S
-
-
-def angle_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Angle between unit vectors row by row (NaN where either is missing)."""
-    cosine = np.clip(np.sum(np.atleast_2d(a) * np.atleast_2d(b), axis=1), -1.0, 1.0)
-    return np.degrees(np.arccos(cosine))
+from jattn.core.geometry import angle_deg
+from jattn.core.timing import FRAME_S
 
 
 def head_speed_deg_s(directions: np.ndarray, frame_s: float = FRAME_S) -> np.ndarray:

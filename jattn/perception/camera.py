@@ -11,6 +11,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from jattn.world.frames import world_from_robot_matrix
+from jattn.world.scene import EyeView
+
 # OpenGL eye coordinates (y up, z backward) -> OpenCV camera coordinates (y down, z forward).
 _GL_TO_CV = np.diag([1.0, -1.0, -1.0, 1.0])
 
@@ -47,6 +50,12 @@ class PinholeCamera:
         cam_from_robot = _GL_TO_CV @ np.asarray(view_gl, dtype=float) @ world_from_robot
         return cls(K=K, R=cam_from_robot[:3, :3].copy(), t=cam_from_robot[:3, 3].copy(),
                    width_px=width_px, height_px=height_px)
+
+    @classmethod
+    def of_view(cls, view: EyeView) -> PinholeCamera:
+        """The camera model of one of the scene's eye views (or windows)."""
+        return cls.from_gl(view.view_gl, view.projection_gl, view.width_px, view.height_px,
+                           world_from_robot_matrix())
 
     @property
     def projection(self) -> np.ndarray:

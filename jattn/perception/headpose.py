@@ -1,9 +1,10 @@
-"""Tracking the caregiver's head pose from Nico's left eye (the role Watson played in the paper).
+"""The caregiver's head pose from one eye's image (the role Watson played in the paper).
 
-Each frame, the window of the left peripheral image around the caregiver's face
-is rendered (pixel for pixel the crop of the full image), the five headset
+Each frame, Nico renders the window of each peripheral image around the
+caregiver's face (pixel for pixel the crop of the full image; ``Robot.track_head``
+combines the two eyes); in each, the five headset
 markers are found by colour, and ``cv2.solvePnP`` fits the known marker layout
-(``world/caregiver.MARKERS_H``) to the sub-pixel centres of those seen whole
+(``core/headset.MARKERS_H``) to the sub-pixel centres of those seen whole
 (at least four of the five). The output is Watson's: the direction the face
 points, a unit 3-vector in the robot frame. A frame with fewer than four markers
 seen whole, a marker doubled, or a fit that does not explain the markers to
@@ -17,10 +18,10 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from jattn.core.headset import MARKER_RADIUS_M, MARKERS_H
 from jattn.perception.blobs import find_blobs, hue_of, to_hsv
 from jattn.perception.camera import PinholeCamera
 from jattn.perception.locate import RENDERED_SPHERE_AREA_FACTOR, ball_centre_pixel
-from jattn.world.caregiver import MARKER_RADIUS_M, MARKERS_H
 
 WINDOW_PX = 48  # at 1 m the head and headset span ~35 px of the 320x240 peripheral image
 MAX_REPROJECTION_PX = 0.8
@@ -86,29 +87,3 @@ def estimate_head_pose(image_rgb: np.ndarray, camera: PinholeCamera, distance_m:
     if direction[2] >= 0:  # a face turned away from Nico cannot show all five markers
         return HeadPose(None, "implausible fit", error)
     return HeadPose(direction / np.linalg.norm(direction), None, error)
-
-
-def face_windows(scene, head_m: np.ndarray) -> list:
-    """Each eye's window around the caregiver's face in a ``world.scene.Scene`` (Nico's head
-    holds still while it tracks: the windows stay valid until it moves)."""
-    windows = []
-    for side in ("left", "right"):
-        uv, _ = scene.eye_view(side).camera.project(head_m)
-        corner = (int(round(uv[0, 0])) - WINDOW_PX // 2, int(round(uv[0, 1])) - WINDOW_PX // 2)
-        windows.append(scene.window_view(side, corner, (WINDOW_PX, WINDOW_PX)))
-    return windows
-
-
-def track_head(scene, windows: list, head_m: np.ndarray) -> np.ndarray:
-    """The head direction from both eyes (their mean; one eye if the other lost it; NaN if both)."""
-    found = []
-    for view in windows:
-        image = scene.render(view.view_gl, view.projection_gl, WINDOW_PX, WINDOW_PX)
-        pose = estimate_head_pose(image, view.camera,
-                                  float(np.linalg.norm(head_m - view.camera.centre_robot)))
-        if pose.found:
-            found.append(pose.direction)
-    if not found:
-        return np.full(3, np.nan)
-    mean = np.mean(found, axis=0)
-    return mean / np.linalg.norm(mean)

@@ -20,27 +20,20 @@ import time
 import numpy as np
 
 from jattn.artifacts import Artifact
+from jattn.artifacts.headpose import Samples, extraction_frame, mixed_training_rows
+from jattn.artifacts.rbfn import MIXED
 from jattn.config import Config
+from jattn.core.geometry import angle_deg
+from jattn.core.progress import Progress, no_progress
+from jattn.core.seeding import generator
 from jattn.evaluation import closed_loop
 from jattn.evaluation.bayes import bayes_accuracy
 from jattn.evaluation.intervals import percentile_interval, wilson_interval
 from jattn.evaluation.peers import PEERS, fit_peer
-from jattn.evaluation.protocols import (
-    Samples,
-    check_sizes,
-    mixed_training_rows,
-    predict_toy,
-    same_subject_split,
-    train_on,
-)
-from jattn.learning.social_delay import angle_deg
-from jattn.progress import Progress, no_progress
-from jattn.seeding import generator
-from jattn.stages.collect_headpose import extraction_frame
-from jattn.stages.train_rbfn import MIXED, networks_from_arrays
+from jattn.evaluation.protocols import check_sizes, same_subject_split
+from jattn.learning.attention import networks_from_arrays, predict_toy, train_on
 
 SCHEMA = "jattn.evaluation/1"
-SECTIONS = ("run", "world", "point", "caregiver", "rbfn", "evaluate")
 METHODS = ("rbfn", *PEERS)
 PROTOCOLS = ("same_subject", "cross_subject", "mixed")
 SUMMARY = ("same_subject_accuracy", "cross_subject_accuracy", "mixed_accuracy", "same_subject_accuracy_bayes",

@@ -1,6 +1,6 @@
 """``point``: reaching for targets in reach, pointing at toys and targets beyond it (paper III-A).
 
-Nico first foveates the target (``world.gaze.look_at``), then runs the learned
+Nico first foveates the target (``Robot.look_at``), then runs the learned
 controller at 10 Hz with the arm moving in PyBullet along the trajectory. With
 visual feedback the hand estimate is the stereo-perceived hand whenever both
 eyes see it; without, it is the forward model's prediction throughout (the
@@ -21,23 +21,20 @@ from dataclasses import dataclass
 import numpy as np
 
 from jattn.artifacts import Artifact
-from jattn.config import Config, GazeConfig, ToyConfig
-from jattn.errors import InputError
-from jattn.learning.forward_model import model_from_arrays
-from jattn.learning.reaching import reach
-from jattn.perception.blobs import hue_of, to_hsv
-from jattn.perception.locate import Sighting, locate_ball
-from jattn.progress import Progress, no_progress
-from jattn.seeding import generator
-from jattn.timing import FRAME_S
-from jattn.world.gaze import look_at
-from jattn.world.nico.model import HEAD_JOINTS
+from jattn.artifacts.pointing import FAR, GIVEN, REACHABLE, TOY, given_targets
+from jattn.config import Config
+from jattn.core.errors import InputError
+from jattn.core.geometry import angles_from_ray_deg
+from jattn.core.progress import Progress, no_progress
+from jattn.core.seeding import generator
+from jattn.core.timing import FRAME_S
+from jattn.evaluation.arm_poses import random_poses
+from jattn.learning.reaching import ReachResult
+from jattn.robot.robot import Arm, Robot
 from jattn.world.scene import Scene
 from jattn.world.subjects import observed_toy
 
 SCHEMA = "jattn.pointing/1"
-SECTIONS = ("run", "world", "point")
-REACHABLE, TOY, FAR, GIVEN = 0, 1, 2, 3
 
 
 @dataclass
@@ -46,7 +43,7 @@ class _Record:
     feedback: int
     target_m: np.ndarray
     toy: int  # index into config.world.toys, -1 for other targets
-    result: object
+    result: ReachResult
     true_hand_m: np.ndarray
     model_hand_m: np.ndarray  # the forward model's hand at the final pose
     true_shoulder_m: np.ndarray
@@ -61,34 +58,25 @@ def run(config: Config, reach_model: Artifact, progress: Progress = no_progress,
 
     ``extra_targets`` (robot frame, m) are attempted too and reported apart (kind 3).
     """
-    settings = config.point
-    model = model_from_arrays(reach_model.arrays)
-    lower, upper = reach_model.arrays["joint_lower_rad"], reach_model.arrays["joint_upper_rad"]
-    start = np.radians(settings.start_deg)
+    settings, arm = config.point, Arm.from_arrays(reach_model.arrays)
     rng = generator(config.run.seed, "point")
-    toy_names = list(config.world.toys)
-    base_gaze = GazeConfig(eye_pitch_deg=settings.eye_pitch_deg)
+    extra_targets = extra_targets or []
+    total = 2 * (settings.reachable_targets + len(config.world.toys) + settings.far_targets
+                 + len(extra_targets))
     records: list[_Record] = []
     peer_error_mm, peer_s = [], []
-    extra_targets = extra_targets or []
-    total = 2 * (settings.reachable_targets + len(toy_names) + settings.far_targets
-                 + len(extra_targets))
     with Scene(config.world) as scene:
+        robot = Robot(scene, config, arm)
         shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
-        scene.set_arm(np.zeros(6))  # arm hanging at rest, out of the way, while Nico looks
-        toy_positions = perceive_toys(scene, config, base_gaze)
+        robot.pose_arm(np.zeros(6))  # arm hanging at rest, out of the way, while Nico looks
+        toy_positions = robot.perceive_toys()
 
         def attempt(kind: int, target: np.ndarray, toy: int = -1) -> None:
-            gaze = look_at(scene, target, base_gaze)
-            for feedback, move in ((1, seeing(scene)), (0, blind(scene))):
-                began = time.perf_counter()
-                result = reach(model, target, start, lower, upper, move, settings.controller)
-                records.append(_Record(kind, feedback, np.asarray(target, dtype=float), toy, result,
-                                       scene.true_hand_position(), model.predict(result.joint_angles[-1])[0],
-                                       shoulder, _gaze_deg(gaze), time.perf_counter() - began))
-                progress(len(records), total)
+            records.extend(_attempt(robot, shoulder, kind, np.asarray(target, dtype=float), toy))
+            progress(len(records), total)
 
-        for target in reachable_targets(scene, settings.reachable_targets, lower, upper, rng):
+        _, reachable = random_poses(scene, settings.reachable_targets, arm.lower_rad, arm.upper_rad, rng)
+        for target in reachable:
             attempt(REACHABLE, target)
             began = time.perf_counter()
             scene.set_arm(scene.ik_peer(target, settings.ik_iterations))
@@ -101,58 +89,22 @@ def run(config: Config, reach_model: Artifact, progress: Progress = no_progress,
             attempt(FAR, target)
         for target in extra_targets:
             attempt(GIVEN, np.array(target))
-        toy_truth = np.array([scene.true_toy_positions()[name] for name in toy_names])
+        toy_truth = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
     return _summarise(records, toy_truth, np.array(peer_error_mm), np.array(peer_s))
 
 
-def seeing(scene: Scene):
-    """The controller's ``move`` with visual feedback: pose the arm, return the hand if seen."""
-    def move(theta: np.ndarray) -> np.ndarray | None:
-        scene.set_arm(theta)
-        return scene.see_hand().position
-    return move
-
-
-def blind(scene: Scene):
-    """The controller's ``move`` without visual feedback: pose the arm, see nothing."""
-    def move(theta: np.ndarray) -> None:
-        scene.set_arm(theta)
-    return move
-
-
-def perceive_toys(scene: Scene, config: Config, base_gaze: GazeConfig) -> list[np.ndarray]:
-    """Each toy's position by stereo vision: found from a look at the table, refined foveated.
-
-    Raises:
-        InputError: a toy that Nico cannot see (a config problem: toys off the table or hidden).
-    """
-    positions = []
-    for name, toy in config.world.toys.items():
-        scene.set_gaze(config.point.table_gaze)
-        first = _look_for(scene, toy)
-        if not first.seen:
-            raise InputError(f"world.toys.{name}: Nico cannot see this toy ({first.reason}) when "
-                             "looking at the table (point.table_gaze); move it")
-        look_at(scene, first.position, base_gaze)
-        second = _look_for(scene, toy)
-        positions.append((second if second.seen else first).position)
-    return positions
-
-
-def _look_for(scene: Scene, toy: ToyConfig) -> Sighting:
-    images, cameras = scene.render_eyes()
-    return locate_ball((to_hsv(images[0]), to_hsv(images[1])), cameras, hue_of(toy.rgb), toy.radius_m)
-
-
-def reachable_targets(scene: Scene, count: int, lower: np.ndarray, upper: np.ndarray,
-                      rng: np.random.Generator) -> list[np.ndarray]:
-    """Hand positions of random collision-free poses in the model's range: points Nico can reach."""
-    targets = []
-    while len(targets) < count:
-        scene.set_arm(rng.uniform(lower, upper))
-        if not scene.arm_collides():
-            targets.append(scene.true_hand_position())
-    return targets
+def _attempt(robot: Robot, shoulder_m: np.ndarray, kind: int, target_m: np.ndarray,
+             toy: int) -> list[_Record]:
+    """Foveate the target, then reach (or point) for it with visual feedback and without."""
+    gaze = robot.look_at(target_m)
+    records = []
+    for feedback in (1, 0):
+        began = time.perf_counter()
+        result = robot.reach(target_m, seeing=bool(feedback))
+        records.append(_Record(kind, feedback, target_m, toy, result, robot.scene.true_hand_position(),
+                               robot.arm.model.predict(result.joint_angles[-1])[0], shoulder_m,
+                               np.array(gaze.degrees), time.perf_counter() - began))
+    return records
 
 
 def far_targets(shoulder_m: np.ndarray, count: int, distance_m: tuple[float, float],
@@ -180,81 +132,38 @@ def far_targets(shoulder_m: np.ndarray, count: int, distance_m: tuple[float, flo
     return targets
 
 
-def pointing_angle_deg(shoulder_m: np.ndarray, hand_m: np.ndarray, target_m: np.ndarray) -> float:
-    """Angle between the shoulder->hand ray and the shoulder->target direction."""
-    ray, wanted = hand_m - shoulder_m, target_m - shoulder_m
-    cosine = ray @ wanted / (np.linalg.norm(ray) * np.linalg.norm(wanted))
-    return float(np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0))))
-
-
-def given_targets(arrays: dict[str, np.ndarray]) -> np.ndarray:
-    """Indices of the records for targets given on the command line."""
-    return np.flatnonzero(arrays["kind"] == GIVEN)
-
-
-def _gaze_deg(gaze: GazeConfig) -> np.ndarray:
-    return np.array([getattr(gaze, f"{spec.name}_deg") for spec in HEAD_JOINTS])
+def describe_given(arrays: dict[str, np.ndarray]) -> list[str]:
+    """A line per attempt at a target given on the command line."""
+    return [f"target {arrays['target_m'][index].round(3).tolist()}: "
+            f"{'visual feedback' if arrays['feedback'][index] else 'model only'}, "
+            f"hand {arrays['final_error_mm'][index]:.1f} mm from it, "
+            f"pointing {arrays['pointing_error_deg'][index]:.1f} deg off, "
+            f"elbow cut {'yes' if arrays['elbow_cut_tick'][index] >= 0 else 'no'}"
+            for index in given_targets(arrays)]
 
 
 def _summarise(records: list[_Record], toy_truth: np.ndarray, peer_error_mm: np.ndarray,
                peer_s: np.ndarray) -> tuple[dict[str, np.ndarray], dict]:
-    kind = np.array([r.kind for r in records])
-    feedback = np.array([r.feedback for r in records])
-    final_error_mm = np.array([np.linalg.norm(r.true_hand_m - r.target_m) * 1000 for r in records])
-    angle_deg = np.array([pointing_angle_deg(r.true_shoulder_m, r.true_hand_m, r.target_m)
-                          for r in records])
-    picked = np.array([observed_toy(r.true_shoulder_m, r.true_hand_m, toy_truth) for r in records])
-    toy = np.array([r.toy for r in records])
-    end_model_error_mm = np.array([np.linalg.norm(r.model_hand_m - r.true_hand_m) * 1000 for r in records])
-    ticks = np.array([r.result.ticks for r in records])
-    solve_s = np.array([r.solve_s for r in records])
+    arrays = _arrays(records, toy_truth, peer_error_mm)
+    return arrays, _metrics(arrays, records, peer_error_mm, peer_s)
 
-    def select(k: int, f: int) -> np.ndarray:
-        return (kind == k) & (feedback == f)
 
-    pointing = (kind == TOY) | (kind == FAR)
-    toys_closed, toys_open = select(TOY, 1), select(TOY, 0)
-    metrics = {
-        "reach_targets": int(select(REACHABLE, 1).sum()),
-        "reach_error_mm_median": float(np.median(final_error_mm[select(REACHABLE, 1)])),
-        "reach_error_mm_p95": float(np.percentile(final_error_mm[select(REACHABLE, 1)], 95)),
-        "reach_error_mm_median_open_loop": float(np.median(final_error_mm[select(REACHABLE, 0)])),
-        "reach_error_mm_p95_open_loop": float(np.percentile(final_error_mm[select(REACHABLE, 0)], 95)),
-        "reach_hand_seen_rate": float(np.mean(np.concatenate(
-            [r.result.seen for r in records if r.kind == REACHABLE and r.feedback == 1]))),
-        "pointing_error_deg_median": float(np.median(angle_deg[pointing & (feedback == 1)])),
-        "pointing_error_deg_max": float(np.max(angle_deg[pointing & (feedback == 1)])),
-        "pointing_error_deg_median_open_loop": float(np.median(angle_deg[pointing & (feedback == 0)])),
-        "pointing_error_deg_max_open_loop": float(np.max(angle_deg[pointing & (feedback == 0)])),
-        "toy_pointing_error_deg_max": float(np.max(angle_deg[toys_closed])),
-        # The forward model's error where pointing ends (true vs predicted hand), both modes:
-        # the edge of the babbled range, where the model extrapolates.
-        "point_end_model_error_mm_median": float(np.median(end_model_error_mm[pointing])),
-        "point_end_model_error_mm_max": float(np.max(end_model_error_mm[pointing])),
-        "pointing_toy_accuracy": float(np.mean(picked[toys_closed] == toy[toys_closed])),
-        "pointing_toy_accuracy_open_loop": float(np.mean(picked[toys_open] == toy[toys_open])),
-        "elbow_cut_rate_far": float(np.mean([r.result.elbow_cut_tick >= 0 for r in records
-                                             if r.kind in (TOY, FAR)])),
-        "elbow_cut_rate_reachable": float(np.mean([r.result.elbow_cut_tick >= 0 for r in records
-                                                   if r.kind == REACHABLE])),
-        "iterations_median": float(np.median(ticks[feedback == 1])),
-        "iterations_median_open_loop": float(np.median(ticks[feedback == 0])),
-        "reach_s_median": float(np.median(solve_s[select(REACHABLE, 1)])),
-        "reach_s_median_open_loop": float(np.median(solve_s[select(REACHABLE, 0)])),
-        "point_s_median": float(np.median(solve_s[pointing & (feedback == 1)])),
-        "movement_s_median": float(np.median(ticks[feedback == 1]) * FRAME_S),
-        "peer_ik_error_mm_median": float(np.median(peer_error_mm)),
-        "peer_ik_error_mm_p95": float(np.percentile(peer_error_mm, 95)),
-        "peer_ik_s_median": float(np.median(peer_s)),
-    }
+def _arrays(records: list[_Record], toy_truth: np.ndarray, peer_error_mm: np.ndarray) -> dict[str, np.ndarray]:
+    """Every attempt's target, outcome and 10 Hz trajectory (concatenated, ``trajectory_start``)."""
     lengths = np.array([len(r.result.joint_angles) for r in records])
-    arrays = {
-        "kind": kind, "feedback": feedback, "toy": toy, "picked_toy": picked,
+    return {
+        "kind": np.array([r.kind for r in records]),
+        "feedback": np.array([r.feedback for r in records]),
+        "toy": np.array([r.toy for r in records]),
+        "picked_toy": np.array([observed_toy(r.true_shoulder_m, r.true_hand_m, toy_truth) for r in records]),
         "target_m": np.array([r.target_m for r in records]),
         "true_hand_m": np.array([r.true_hand_m for r in records]),
         "true_shoulder_m": np.array([r.true_shoulder_m for r in records]),
-        "final_error_mm": final_error_mm, "pointing_error_deg": angle_deg,
-        "end_model_error_mm": end_model_error_mm,
+        "final_error_mm": np.array([np.linalg.norm(r.true_hand_m - r.target_m) * 1000 for r in records]),
+        "pointing_error_deg": np.array([angles_from_ray_deg(r.true_shoulder_m, r.true_hand_m, r.target_m)[0]
+                                        for r in records]),
+        "end_model_error_mm": np.array([np.linalg.norm(r.model_hand_m - r.true_hand_m) * 1000
+                                        for r in records]),
         "elbow_cut_tick": np.array([r.result.elbow_cut_tick for r in records]),
         "converged": np.array([r.result.converged for r in records]),
         "gaze_deg": np.array([r.gaze_deg for r in records]),
@@ -265,4 +174,46 @@ def _summarise(records: list[_Record], toy_truth: np.ndarray, peer_error_mm: np.
         "toy_true_m": toy_truth,
         "peer_ik_error_mm": peer_error_mm,
     }
-    return arrays, metrics
+
+
+def _metrics(arrays: dict[str, np.ndarray], records: list[_Record], peer_error_mm: np.ndarray,
+             peer_s: np.ndarray) -> dict:
+    kind, feedback, angle_deg = arrays["kind"], arrays["feedback"], arrays["pointing_error_deg"]
+    final_mm, end_mm, cut = arrays["final_error_mm"], arrays["end_model_error_mm"], arrays["elbow_cut_tick"]
+    ticks = np.array([r.result.ticks for r in records])
+    solve_s = np.array([r.solve_s for r in records])
+    reach_closed, reach_open = (kind == REACHABLE) & (feedback == 1), (kind == REACHABLE) & (feedback == 0)
+    pointing = (kind == TOY) | (kind == FAR)
+    toys_closed, toys_open = (kind == TOY) & (feedback == 1), (kind == TOY) & (feedback == 0)
+    read_right = arrays["picked_toy"] == arrays["toy"]
+    return {
+        "reach_targets": int(reach_closed.sum()),
+        "reach_error_mm_median": float(np.median(final_mm[reach_closed])),
+        "reach_error_mm_p95": float(np.percentile(final_mm[reach_closed], 95)),
+        "reach_error_mm_median_open_loop": float(np.median(final_mm[reach_open])),
+        "reach_error_mm_p95_open_loop": float(np.percentile(final_mm[reach_open], 95)),
+        "reach_hand_seen_rate": float(np.mean(np.concatenate(
+            [r.result.seen for r in records if r.kind == REACHABLE and r.feedback == 1]))),
+        "pointing_error_deg_median": float(np.median(angle_deg[pointing & (feedback == 1)])),
+        "pointing_error_deg_max": float(np.max(angle_deg[pointing & (feedback == 1)])),
+        "pointing_error_deg_median_open_loop": float(np.median(angle_deg[pointing & (feedback == 0)])),
+        "pointing_error_deg_max_open_loop": float(np.max(angle_deg[pointing & (feedback == 0)])),
+        "toy_pointing_error_deg_max": float(np.max(angle_deg[toys_closed])),
+        # The forward model's error where pointing ends (true vs predicted hand), both modes:
+        # the edge of the babbled range, where the model extrapolates.
+        "point_end_model_error_mm_median": float(np.median(end_mm[pointing])),
+        "point_end_model_error_mm_max": float(np.max(end_mm[pointing])),
+        "pointing_toy_accuracy": float(np.mean(read_right[toys_closed])),
+        "pointing_toy_accuracy_open_loop": float(np.mean(read_right[toys_open])),
+        "elbow_cut_rate_far": float(np.mean(cut[pointing] >= 0)),
+        "elbow_cut_rate_reachable": float(np.mean(cut[kind == REACHABLE] >= 0)),
+        "iterations_median": float(np.median(ticks[feedback == 1])),
+        "iterations_median_open_loop": float(np.median(ticks[feedback == 0])),
+        "reach_s_median": float(np.median(solve_s[reach_closed])),
+        "reach_s_median_open_loop": float(np.median(solve_s[reach_open])),
+        "point_s_median": float(np.median(solve_s[pointing & (feedback == 1)])),
+        "movement_s_median": float(np.median(ticks[feedback == 1]) * FRAME_S),
+        "peer_ik_error_mm_median": float(np.median(peer_error_mm)),
+        "peer_ik_error_mm_p95": float(np.percentile(peer_error_mm, 95)),
+        "peer_ik_s_median": float(np.median(peer_s)),
+    }

@@ -16,21 +16,19 @@ import dataclasses
 
 import numpy as np
 
-from jattn.config import Config, GazeConfig
+from jattn.config import Config
+from jattn.core.progress import Progress, no_progress
+from jattn.core.seeding import generator
+from jattn.evaluation.arm_poses import random_poses
 from jattn.learning import model_selection
 from jattn.learning.forward_model import EvidenceRBFNet, ForwardModel, Scaling
-from jattn.learning.reaching import reach
-from jattn.progress import Progress, no_progress
-from jattn.seeding import generator
-from jattn.stages import babble, train_reach
-from jattn.stages.babble import babble_ranges_rad
-from jattn.stages.point import blind, reachable_targets, seeing
-from jattn.world.gaze import look_at
+from jattn.robot.babbling import babble, babble_ranges_rad
+from jattn.robot.robot import Arm, Robot
 from jattn.world.nico.model import arm_joints
 from jattn.world.scene import Scene
 
 SCHEMA = "jattn.reach_curve/1"
-SECTIONS = ("run", "world", "babble", "forward_model", "point", "curve")
+ERRORS = ("fk_error_mm_median", "reach_error_mm_median", "reach_error_mm_median_open_loop")
 
 
 def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
@@ -38,42 +36,40 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
     settings = config.curve
     budgets = np.array(sorted(set(settings.budgets)))
     lower, upper = babble_ranges_rad(config.babble, arm_joints(config.world.arm))
-    scaling = Scaling.fit_range(lower, upper)
     rng = generator(config.run.seed, "reach-curve")
-    fresh, fresh_truth, _ = train_reach.fresh_poses(config, config.forward_model.fresh_poses,
-                                                lower, upper, rng)
-    gaze = GazeConfig(eye_pitch_deg=config.point.eye_pitch_deg)
-    start = np.radians(config.point.start_deg)
-    results = {key: np.zeros((settings.seeds, len(budgets))) for key in (
-        "fk_error_mm_median", "reach_error_mm_median", "reach_error_mm_median_open_loop")}
-    steps, done = settings.seeds * (len(budgets) + 1), 0
+    results = {key: np.zeros((settings.seeds, len(budgets))) for key in ERRORS}
+    steps = settings.seeds * (len(budgets) + 1)
     with Scene(config.world) as scene:
-        targets = reachable_targets(scene, settings.reach_targets, lower, upper, rng)
+        robot = Robot(scene, config)
+        fresh, fresh_truth = random_poses(scene, config.forward_model.fresh_poses, lower, upper, rng)
+        _, targets = random_poses(scene, settings.reach_targets, lower, upper, rng)
         for seed_index in range(settings.seeds):
-            babble_config = dataclasses.replace(
-                config, run=dataclasses.replace(config.run, seed=config.run.seed + 1000 + seed_index),
-                babble=dataclasses.replace(config.babble, samples=int(budgets[-1])))
-            data, _ = babble.run(babble_config)
-            done += 1
-            progress(done, steps)
+            # Each seed babbles the largest budget once; a smaller budget is its first N samples.
+            babbling = dataclasses.replace(config.babble, samples=int(budgets[-1]))
+            data = babble(robot, babbling, generator(config.run.seed + 1000 + seed_index, "babble"))
+            progress(seed_index * (len(budgets) + 1) + 1, steps)
             for column, budget in enumerate(budgets):
-                angles, hands = data["joint_angles"][:budget], data["hand_position"][:budget]
-                model = _fit(angles, hands, scaling, config, rng)
-                fk_mm = np.linalg.norm(model.predict(fresh) - fresh_truth, axis=1) * 1000
+                angles, hands = np.array(data.joint_angles[:budget]), np.array(data.hand_seen_m[:budget])
+                robot.arm = Arm(_fit(angles, hands, Scaling.fit_range(lower, upper), config, rng),
+                                lower, upper)
+                fk_mm = np.linalg.norm(robot.arm.model.predict(fresh) - fresh_truth, axis=1) * 1000
                 results["fk_error_mm_median"][seed_index, column] = np.median(fk_mm)
-                for key, move in (("reach_error_mm_median", seeing(scene)),
-                                  ("reach_error_mm_median_open_loop", blind(scene))):
-                    errors = []
-                    for target in targets:
-                        look_at(scene, target, gaze)
-                        reach(model, target, start, lower, upper, move, config.point.controller)
-                        errors.append(np.linalg.norm(scene.true_hand_position() - target) * 1000)
-                    results[key][seed_index, column] = np.median(errors)
-                done += 1
-                progress(done, steps)
+                for key, seeing in ((ERRORS[1], True), (ERRORS[2], False)):
+                    results[key][seed_index, column] = _reach_error_mm(robot, targets, seeing)
+                progress(seed_index * (len(budgets) + 1) + column + 2, steps)
     metrics = {f"{key}_at_{int(b)}": float(np.median(results[key][:, i]))
                for key in results for i, b in enumerate(budgets)}
     return {"budgets": budgets, **results}, metrics
+
+
+def _reach_error_mm(robot: Robot, targets: np.ndarray, seeing: bool) -> float:
+    """Median final distance (mm) of the hand from each target, reaching from rest."""
+    errors = []
+    for target in targets:
+        robot.look_at(target)
+        robot.reach(target, seeing)
+        errors.append(np.linalg.norm(robot.scene.true_hand_position() - target) * 1000)
+    return float(np.median(errors))
 
 
 def _fit(joint_angles: np.ndarray, hand_m: np.ndarray, scaling: Scaling, config: Config,

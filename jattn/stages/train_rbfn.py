@@ -13,22 +13,15 @@ from __future__ import annotations
 import numpy as np
 
 from jattn.artifacts import Artifact
-from jattn.config import Config
-from jattn.errors import InputError
-from jattn.evaluation.protocols import (
-    Samples,
-    check_mixed_training,
-    mixed_training_rows,
-    predict_toy,
-    train_on,
-)
-from jattn.learning.rbfn import RBFNetworkRegressor, restore
-from jattn.progress import Progress, no_progress
-from jattn.seeding import generator
+from jattn.artifacts.headpose import Samples, check_mixed_training, mixed_training_rows
+from jattn.artifacts.rbfn import MIXED
+from jattn.config import Config, RbfnConfig
+from jattn.core.errors import InputError
+from jattn.core.progress import Progress, no_progress
+from jattn.core.seeding import generator
+from jattn.learning.attention import Selection, predict_toy, train_on
 
 SCHEMA = "jattn.rbfn/1"
-SECTIONS = ("run", "rbfn")
-MIXED = "mixed"
 
 
 def run(config: Config, headpose: Artifact,
@@ -56,27 +49,11 @@ def run(config: Config, headpose: Artifact,
     for index, (name, rows) in enumerate(training.items()):
         selections[name] = train_on(samples, rows, settings, rng)
         progress(index + 1, len(training))
-    return _pack(samples, training, selections, settings), _metrics(samples, training, selections)
+    return _pack(training, selections, settings), _metrics(samples, training, selections)
 
 
-def networks_from_arrays(arrays: dict[str, np.ndarray]) -> dict[str, RBFNetworkRegressor]:
-    """The networks of an ``rbfn`` artifact by name."""
-    units, networks = arrays["unit_start"], {}
-    for k, name in enumerate(arrays["network_name"]):
-        part = slice(units[k], units[k + 1])
-        networks[str(name)] = restore(arrays["network_spread"][k], arrays["network_goal"][k],
-                                      arrays["centers"][part], arrays["weights"][part],
-                                      arrays["intercept"][k])
-    return networks
-
-
-def training_rows(arrays: dict[str, np.ndarray], name: str) -> np.ndarray:
-    """The headpose rows network ``name`` was trained on."""
-    k = list(arrays["network_name"]).index(name)
-    return arrays["train_rows"][arrays["train_start"][k]:arrays["train_start"][k + 1]]
-
-
-def _pack(samples, training, selections, settings) -> dict[str, np.ndarray]:
+def _pack(training: dict[str, np.ndarray], selections: dict[str, Selection],
+          settings: RbfnConfig) -> dict[str, np.ndarray]:
     chosen = list(selections.values())
     units = [len(s.network.centers_) for s in chosen]
     return {
@@ -96,8 +73,9 @@ def _pack(samples, training, selections, settings) -> dict[str, np.ndarray]:
     }
 
 
-def _metrics(samples, training, selections) -> dict:
-    def describe(name):
+def _metrics(samples: Samples, training: dict[str, np.ndarray],
+             selections: dict[str, Selection]) -> dict:
+    def describe(name: str) -> dict:
         selection, rows = selections[name], training[name]
         return {
             "spread": selection.spread,

@@ -13,17 +13,18 @@ import numpy as np
 
 from jattn.artifacts import Artifact
 from jattn.config import Config
-from jattn.errors import InputError
+from jattn.core.errors import InputError
+from jattn.core.progress import Progress, no_progress
+from jattn.core.seeding import generator
+from jattn.evaluation.arm_poses import in_view, random_poses
 from jattn.learning import model_selection
 from jattn.learning.forward_model import ForwardModel, Scaling, finite_difference_jacobian
-from jattn.progress import Progress, no_progress
-from jattn.seeding import generator
-from jattn.stages.babble import babble_ranges_rad
-from jattn.world.nico.model import ELBOW_FLEXION, arm_joints
+from jattn.robot.babbling import babble_ranges_rad
+from jattn.robot.robot import Robot
+from jattn.world.nico.model import ELBOW_FLEXION, Gaze, arm_joints
 from jattn.world.scene import Scene
 
 SCHEMA = "jattn.reach_model/1"
-SECTIONS = ("run", "world", "babble", "forward_model")
 
 
 def run(config: Config, babble: Artifact,
@@ -54,16 +55,10 @@ def run(config: Config, babble: Artifact,
     progress(1, 3)
 
     readiness = _pointing_readiness(config, best, joint_angles, hand_m, scaling, rng)
-    fresh, truth, in_view = fresh_poses(config, settings.fresh_poses, lower, upper, rng)
-    fresh_error_mm = np.linalg.norm(model.predict(fresh) - truth, axis=1) * 1000
-    stretched, stretched_truth, _ = fresh_poses(config, settings.fresh_poses, lower, upper, rng,
-                                                np.radians(config.babble.extended_elbow_deg))
-    stretched_error_mm = np.linalg.norm(model.predict(stretched) - stretched_truth, axis=1) * 1000
+    scored, scored_arrays = _score_on_simulator(config, model, lower, upper, rng)
     progress(2, 3)
-    relative = []
-    for pose in rng.uniform(lower, upper, size=(settings.jacobian_poses, len(lower))):
-        numeric = finite_difference_jacobian(model, pose)
-        relative.append(np.linalg.norm(model.jacobian(pose) - numeric) / np.linalg.norm(numeric))
+    jacobian_error = _jacobian_rel_error(model, rng.uniform(lower, upper, size=(settings.jacobian_poses,
+                                                                              len(lower))))
     progress(3, 3)
 
     best_of = {family: next(c for c in candidates if c.family == family) for family in settings.families}
@@ -73,27 +68,26 @@ def run(config: Config, babble: Artifact,
         "cv_rmse_mm": best.cv_rmse_mm,
         **{f"cv_rmse_mm_{family}": c.cv_rmse_mm for family, c in best_of.items()},
         **{f"cv_median_mm_{family}": c.cv_median_mm for family, c in best_of.items()},
-        "fk_error_mm_median": float(np.median(fresh_error_mm)),
-        "fk_error_mm_p95": float(np.percentile(fresh_error_mm, 95)),
-        # Where babbling could have seen the hand (inside both eyes' images) vs elsewhere.
-        "fk_error_mm_median_in_view": float(np.median(fresh_error_mm[in_view])),
-        "fk_error_mm_median_out_of_view": float(np.median(fresh_error_mm[~in_view]))
-        if (~in_view).any() else None,
-        "fresh_in_view_rate": float(in_view.mean()),
-        # Fresh poses with the elbow near straight, as pointing ends (scoring only).
-        "fk_error_mm_median_extended": float(np.median(stretched_error_mm)),
-        "fk_error_mm_p95_extended": float(np.percentile(stretched_error_mm, 95)),
+        **scored,
         **readiness,
-        "jacobian_rel_error": float(np.max(relative)),
+        "jacobian_rel_error": jacobian_error,
         "train_samples": len(joint_angles),
         "train_s": train_s,
     }
     arrays = {f"model_{key}": value for key, value in model.to_arrays().items()}
     arrays.update({"joint_lower_rad": lower, "joint_upper_rad": upper,
-                   "cv_table": model_selection.table(candidates),
-                   "fresh_joint_angles": fresh, "fresh_error_mm": fresh_error_mm,
-                   "fresh_in_view": in_view})
+                   "cv_table": model_selection.table(candidates), **scored_arrays})
     return arrays, metrics
+
+
+def _jacobian_rel_error(model: ForwardModel, poses: np.ndarray) -> float:
+    """The analytic Jacobian against the model's own finite differences: the largest relative
+    difference over ``poses``."""
+    relative = []
+    for pose in poses:
+        numeric = finite_difference_jacobian(model, pose)
+        relative.append(np.linalg.norm(model.jacobian(pose) - numeric) / np.linalg.norm(numeric))
+    return float(np.max(relative))
 
 
 def _params(best: model_selection.Candidate, model: ForwardModel) -> dict:
@@ -121,34 +115,30 @@ def _pointing_readiness(config: Config, best: model_selection.Candidate, joint_a
                          for issue in issues]}
 
 
-def fresh_poses(config: Config, count: int, lower: np.ndarray, upper: np.ndarray,
-                rng: np.random.Generator, elbow_band_rad: float | None = None,
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``count`` random collision-free poses in the babbling range (with the elbow within
-    ``elbow_band_rad`` of straight, if given), their true hand positions, and whether the hand
-    centre falls inside both eyes' images from one of the babbling looks."""
-    poses, hands = [], []
-    band_upper = upper.copy()
-    if elbow_band_rad is not None:
-        band_upper[ELBOW_FLEXION] = min(upper[ELBOW_FLEXION], lower[ELBOW_FLEXION] + elbow_band_rad)
+def _score_on_simulator(config: Config, model: ForwardModel, lower: np.ndarray, upper: np.ndarray,
+                        rng: np.random.Generator) -> tuple[dict, dict[str, np.ndarray]]:
+    """The model against the true kinematics: ``forward_model.fresh_poses`` random poses, and as
+    many with the elbow near straight (as pointing ends). Scoring only."""
+    count = config.forward_model.fresh_poses
     with Scene(config.world) as scene:
-        cameras = []
+        robot = Robot(scene, config)
+        looks = []
         for gaze in (config.babble.gaze, *config.babble.search_gazes):
-            scene.set_gaze(gaze)
-            cameras.append([scene.eye_view(side).camera for side in ("left", "right")])
-        while len(poses) < count:
-            pose = scene.set_arm(rng.uniform(lower, band_upper))
-            if scene.arm_collides():
-                continue
-            poses.append(pose)
-            hands.append(scene.true_hand_position())
-    hands = np.array(hands)
-    in_view = np.zeros(len(hands), dtype=bool)
-    for pair in cameras:  # seen from some babbling look: inside both eyes' images
-        in_both = np.ones(len(hands), dtype=bool)
-        for camera in pair:
-            uv, depth = camera.project(hands)
-            inside = np.all((uv >= 0) & (uv <= [camera.width_px - 1, camera.height_px - 1]), axis=1)
-            in_both &= (depth > 0) & inside
-        in_view |= in_both
-    return np.array(poses), hands, in_view
+            robot.look(Gaze.of(gaze))
+            looks.append(robot.cameras())
+        fresh, truth = random_poses(scene, count, lower, upper, rng)
+        stretched, stretched_truth = random_poses(scene, count, lower, upper, rng,
+                                                  np.radians(config.babble.extended_elbow_deg))
+    seen = in_view(truth, looks)  # where a babbling look could have seen the hand
+    error_mm = np.linalg.norm(model.predict(fresh) - truth, axis=1) * 1000
+    stretched_mm = np.linalg.norm(model.predict(stretched) - stretched_truth, axis=1) * 1000
+    metrics = {
+        "fk_error_mm_median": float(np.median(error_mm)),
+        "fk_error_mm_p95": float(np.percentile(error_mm, 95)),
+        "fk_error_mm_median_in_view": float(np.median(error_mm[seen])),
+        "fk_error_mm_median_out_of_view": float(np.median(error_mm[~seen])) if (~seen).any() else None,
+        "fresh_in_view_rate": float(seen.mean()),
+        "fk_error_mm_median_extended": float(np.median(stretched_mm)),
+        "fk_error_mm_p95_extended": float(np.percentile(stretched_mm, 95)),
+    }
+    return metrics, {"fresh_joint_angles": fresh, "fresh_error_mm": error_mm, "fresh_in_view": seen}

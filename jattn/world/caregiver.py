@@ -2,28 +2,18 @@
 
 Robot frame throughout. The head is a skull sphere that turns about its centre,
 carrying five coloured marker balls on a light headset in front of the face (the
-simulated counterpart of the facial features a head tracker locks onto). The head
-frame H: z forward (where the face points), y down (toward the chin), x = y cross z
-(the caregiver's right). ``MARKERS_H`` is also the 3-D model the tracker fits.
+simulated counterpart of the facial features a head tracker locks onto), laid out as
+``core/headset.py`` says -- the same layout the tracker fits.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from jattn.frames import robot_to_world
+from jattn.core.headset import MARKER_RADIUS_M, MARKERS_H
+from jattn.world.frames import robot_to_world
 
 SKULL_RADIUS_M = 0.09  # adult head circumference ~57 cm (rounded)
-MARKER_RADIUS_M = 0.018
-# name: (position in H (m), colour). OpenCV hues 45/75/102/125/150: >= 10 from each other and
-# from every toy and hand colour (0/15/30/60/90/113/137/162), so nothing else passes for one.
-MARKERS_H: dict[str, tuple[tuple[float, float, float], tuple[float, float, float]]] = {
-    "right_eye": ((0.040, -0.015, 0.100), (0.5, 1.0, 0.0)),
-    "left_eye": ((-0.040, -0.015, 0.100), (0.0, 1.0, 0.5)),
-    "nose": ((0.0, 0.020, 0.125), (0.0, 0.6, 1.0)),
-    "chin": ((0.0, 0.075, 0.090), (0.17, 0.0, 1.0)),
-    "brow": ((0.0, -0.070, 0.090), (1.0, 0.0, 1.0)),
-}
 SKIN_RGBA = (0.85, 0.72, 0.62, 1.0)  # saturation ~0.27: never mistaken for a marker or toy
 SHIRT_RGBA = (0.45, 0.45, 0.5, 1.0)
 

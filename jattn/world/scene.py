@@ -14,14 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
-from jattn.config import GazeConfig, WorldConfig
-from jattn.frames import robot_to_world, world_from_robot_matrix, world_to_robot
-from jattn.perception.blobs import hue_of, to_hsv
-from jattn.perception.camera import PinholeCamera
-from jattn.perception.locate import Sighting, locate_ball
+from jattn.config import WorldConfig
 from jattn.world.bullet import connect_direct
 from jattn.world.caregiver import CaregiverBody
+from jattn.world.frames import robot_to_world, world_to_robot
 from jattn.world.nico import model as nico
+from jattn.world.nico.model import Gaze
 
 TABLE_THICKNESS_M = 0.03
 # Light from above, in front and to Nico's left (world frame); no specular term, so a toy's
@@ -32,11 +30,13 @@ LIGHT = {"lightAmbientCoeff": 0.55, "lightDiffuseCoeff": 0.45, "lightSpecularCoe
 
 @dataclass(frozen=True)
 class EyeView:
-    """What the renderer needs for one eye, and the camera model derived from the same matrices."""
+    """What the renderer needs for one eye's image (or a window of it); ``perception.camera``
+    derives the camera model from the same matrices."""
 
     view_gl: np.ndarray  # 4x4 row-major, world -> GL eye coordinates
     projection_gl: np.ndarray  # 4x4 row-major
-    camera: PinholeCamera
+    width_px: int
+    height_px: int
 
 
 class Scene:
@@ -75,7 +75,7 @@ class Scene:
         flat = p.computeProjectionMatrixFOV(cam.vfov_deg, aspect, cam.near_m, cam.far_m,
                                             physicsClientId=self._client)
         self._projection_gl = _gl_matrix(flat)
-        self.set_gaze(GazeConfig())
+        self.set_gaze(Gaze())
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -98,10 +98,10 @@ class Scene:
                                     physicsClientId=self._client)
         return clipped
 
-    def set_gaze(self, gaze: GazeConfig) -> None:
-        """Pose the 7 head/eye joints (degrees in the config, clipped to the limits)."""
-        for spec in nico.HEAD_JOINTS:
-            angle = np.radians(getattr(gaze, f"{spec.name}_deg"))
+    def set_gaze(self, gaze: Gaze) -> None:
+        """Pose the 7 head/eye joints (clipped to the limits)."""
+        for spec, degrees in zip(nico.HEAD_JOINTS, gaze.degrees, strict=True):
+            angle = np.radians(degrees)
             angle = float(np.clip(angle, spec.lower_rad, spec.upper_rad))
             self._p.resetJointState(self.robot, self._joints[spec.name], angle,
                                     physicsClientId=self._client)
@@ -134,9 +134,8 @@ class Scene:
         cv_from_world[:3, :3] = rows
         cv_from_world[:3, 3] = -rows @ position
         view_gl = np.diag([1.0, -1.0, -1.0, 1.0]) @ cv_from_world
-        camera = PinholeCamera.from_gl(view_gl, self._projection_gl, self.config.camera.width_px,
-                                       self.config.camera.height_px, world_from_robot_matrix())
-        return EyeView(view_gl=view_gl, projection_gl=self._projection_gl, camera=camera)
+        return EyeView(view_gl, self._projection_gl, self.config.camera.width_px,
+                       self.config.camera.height_px)
 
     def render(self, view_gl: np.ndarray, projection_gl: np.ndarray, width_px: int,
                height_px: int) -> np.ndarray:
@@ -168,26 +167,11 @@ class Scene:
         projection[0, 2] = (projection[0, 2] + centre_x) / scale_x
         projection[1, 1] /= scale_y
         projection[1, 2] = (projection[1, 2] + centre_y) / scale_y
-        camera = PinholeCamera.from_gl(full.view_gl, projection, w, h, world_from_robot_matrix())
-        return EyeView(view_gl=full.view_gl, projection_gl=projection, camera=camera)
+        return EyeView(full.view_gl, projection, w, h)
 
-    def render_eyes(self) -> tuple[tuple[np.ndarray, np.ndarray], tuple[PinholeCamera, PinholeCamera]]:
-        """Both eyes' images and camera models, (left, right)."""
-        images, cameras = [], []
-        for side in ("left", "right"):
-            view = self.eye_view(side)
-            cam = self.config.camera
-            images.append(self.render(view.view_gl, view.projection_gl, cam.width_px, cam.height_px))
-            cameras.append(view.camera)
-        return (images[0], images[1]), (cameras[0], cameras[1])
-
-    def see_hand(self) -> Sighting:
-        """Nico's stereo vision looking for its own (configured) hand, as it is posed now."""
-        marker = self.config.hand_marker
-        rgb = marker.right_rgb if self.config.arm == "right" else marker.left_rgb
-        images, cameras = self.render_eyes()
-        return locate_ball((to_hsv(images[0]), to_hsv(images[1])), cameras, hue_of(rgb),
-                           marker.radius_m)
+    def render_view(self, view: EyeView) -> np.ndarray:
+        """What one eye (or a window of it) sees now: RGB (H, W, 3) uint8."""
+        return self.render(view.view_gl, view.projection_gl, view.width_px, view.height_px)
 
     def observer_image(self, eye_robot: tuple[float, ...], target_robot: tuple[float, ...],
                        width_px: int, height_px: int, vfov_deg: float = 50.0) -> np.ndarray:

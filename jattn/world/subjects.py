@@ -36,7 +36,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from jattn.config import CaregiverConfig, SubjectConfig
-from jattn.timing import FRAME_S
+from jattn.core.geometry import angles_from_ray_deg
+from jattn.core.timing import FRAME_S
 
 
 @dataclass(frozen=True)
@@ -92,15 +93,6 @@ def subject_from_arrays(arrays: dict[str, np.ndarray], index: int) -> SubjectCon
     return SubjectConfig(style=str(arrays["subject_style"][index]),
                          seat_offset_m=tuple(float(v) for v in arrays["subject_seat_offset_m"][index]),
                          **{name: float(arrays[f"subject_{name}"][index]) for name in _PARAMETERS})
-
-
-def angles_from_ray_deg(shoulder_m: np.ndarray, hand_m: np.ndarray, points_m: np.ndarray) -> np.ndarray:
-    """Angle (deg) between the ray from the shoulder through the hand and each point's
-    direction from the shoulder."""
-    ray = (hand_m - shoulder_m) / np.linalg.norm(hand_m - shoulder_m)
-    offsets = points_m - shoulder_m
-    cosine = offsets @ ray / np.linalg.norm(offsets, axis=1)
-    return np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0)))
 
 
 def observed_toy(shoulder_m: np.ndarray, hand_m: np.ndarray, points_m: np.ndarray) -> int:

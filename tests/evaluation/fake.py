@@ -3,7 +3,7 @@
 import numpy as np
 
 from jattn.config import CaregiverConfig, SubjectConfig
-from jattn.timing import FRAME_S
+from jattn.core.timing import FRAME_S
 from jattn.world import subjects as behaviour
 
 TOYS = np.array([[-0.25, 0.21, 0.35], [0.0, 0.21, 0.35], [0.25, 0.21, 0.35],

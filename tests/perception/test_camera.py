@@ -3,9 +3,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from jattn.config import GazeConfig
 from jattn.perception.blobs import find_blobs, hue_of, to_hsv
+from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
+from tests.eyes import camera_of, render_eyes
 
 
 @pytest.fixture(scope="module")
@@ -15,8 +16,8 @@ def scene(ci_config):
 
 
 def test_left_camera_at_home_is_the_robot_frame(scene):
-    scene.set_gaze(GazeConfig())
-    left, right = scene.eye_view("left").camera, scene.eye_view("right").camera
+    scene.set_gaze(Gaze())
+    left, right = camera_of(scene.eye_view("left")), camera_of(scene.eye_view("right"))
     np.testing.assert_allclose(left.R, np.eye(3), atol=1e-6)
     np.testing.assert_allclose(left.t, np.zeros(3), atol=1e-6)
     # The right camera sits 4 cm along +X (interpupillary distance), axes parallel.
@@ -33,9 +34,9 @@ def test_toys_are_right_down_forward_as_in_the_paper(scene):
 
 
 def test_camera_follows_the_head(scene):
-    scene.set_gaze(GazeConfig(neck_yaw_deg=20.0))
-    axis = scene.eye_view("left").camera.R[2]  # optical axis in the robot frame
-    scene.set_gaze(GazeConfig())
+    scene.set_gaze(Gaze().turned(neck_yaw=20.0))
+    axis = camera_of(scene.eye_view("left")).R[2]  # optical axis in the robot frame
+    scene.set_gaze(Gaze())
     assert axis[0] < -0.3  # positive neck yaw looks to Nico's left, i.e. toward -X
     np.testing.assert_allclose(np.degrees(np.arccos(axis[2])), 20.0, atol=1e-4)
 
@@ -49,21 +50,21 @@ def tiny_ball_scene(ci_config):
         yield opened
 
 
-@pytest.mark.parametrize("gaze", [GazeConfig(), GazeConfig(neck_yaw_deg=12, neck_pitch_deg=25,
-                                                           eye_pitch_deg=-8, right_eye_yaw_deg=6)])
+@pytest.mark.parametrize("gaze", [Gaze(), Gaze().turned(neck_yaw=12, neck_pitch=25,
+                                                           eye_pitch=-8, right_eye_yaw=6)])
 def test_a_point_projects_to_the_pixel_where_it_is_drawn(tiny_ball_scene, gaze):
     scene = tiny_ball_scene
     scene.set_gaze(gaze)
     hue = hue_of(scene.config.toys["M"].rgb)
     rng = np.random.default_rng(0)
-    camera = scene.eye_view("left").camera
+    camera = camera_of(scene.eye_view("left"))
     worst_px = 0.0
     for _ in range(6):
         # Above the table (it is 25 cm below the eyes), in front of both eyes.
         in_camera = np.array([rng.uniform(-0.15, 0.15), rng.uniform(-0.1, 0.03), rng.uniform(0.3, 0.6)])
         point = camera.R.T @ (in_camera - camera.t)
         scene.move_toy("M", point)
-        (left, right), cameras = scene.render_eyes()
+        (left, right), cameras = render_eyes(scene)
         for image, cam in zip((left, right), cameras, strict=True):
             blobs = find_blobs(to_hsv(image), hue)
             uv, _ = cam.project(point)

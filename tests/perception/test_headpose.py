@@ -1,10 +1,11 @@
 import numpy as np
 import pytest
 
-from jattn.config import GazeConfig
 from jattn.perception.headpose import WINDOW_PX, estimate_head_pose
-from jattn.world.gaze import look_at
+from jattn.robot.gaze import look_at
+from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
+from tests.eyes import camera_of
 
 HEAD = np.array([0.02, -0.22, 1.05])
 
@@ -13,12 +14,12 @@ HEAD = np.array([0.02, -0.22, 1.05])
 def scene(ci_config):
     with Scene(ci_config.world) as opened:
         opened.person = opened.add_caregiver(HEAD)
-        look_at(opened, HEAD, GazeConfig(eye_pitch_deg=10))
+        look_at(opened, HEAD, Gaze().turned(eye_pitch=10))
         yield opened
 
 
 def _window(scene, side="left", head=HEAD):
-    uv, _ = scene.eye_view(side).camera.project(head)
+    uv, _ = camera_of(scene.eye_view(side)).project(head)
     corner = (int(round(uv[0, 0])) - WINDOW_PX // 2, int(round(uv[0, 1])) - WINDOW_PX // 2)
     return scene.window_view(side, corner, (WINDOW_PX, WINDOW_PX))
 
@@ -29,8 +30,8 @@ def test_window_is_the_crop_of_the_full_image(scene):
     full = scene.render(full_view.view_gl, full_view.projection_gl, cam.width_px, cam.height_px)
     part = scene.render(window.view_gl, window.projection_gl, WINDOW_PX, WINDOW_PX)
     # The window's principal point is the full one's, shifted by the window's corner.
-    u0 = int(round(full_view.camera.K[0, 2] - window.camera.K[0, 2]))
-    v0 = int(round(full_view.camera.K[1, 2] - window.camera.K[1, 2]))
+    u0 = int(round(camera_of(full_view).K[0, 2] - camera_of(window).K[0, 2]))
+    v0 = int(round(camera_of(full_view).K[1, 2] - camera_of(window).K[1, 2]))
     np.testing.assert_array_equal(part, full[v0:v0 + WINDOW_PX, u0:u0 + WINDOW_PX])
 
 
@@ -45,7 +46,7 @@ def test_known_head_poses_are_recovered(scene):
         direction /= np.linalg.norm(direction)
         scene.person.face(direction)
         image = scene.render(window.view_gl, window.projection_gl, WINDOW_PX, WINDOW_PX)
-        pose = estimate_head_pose(image, window.camera, float(np.linalg.norm(HEAD)))
+        pose = estimate_head_pose(image, camera_of(window), float(np.linalg.norm(HEAD)))
         assert pose.found, pose.reason
         errors.append(np.degrees(np.arccos(np.clip(pose.direction @ direction, -1, 1))))
     errors = np.array(errors)
@@ -57,7 +58,7 @@ def test_no_face_is_a_flagged_frame_not_a_pose(scene):
     scene.person.seat(HEAD + [0.0, -1.0, 0.0])  # the caregiver stood up: out of the window
     image = scene.render(window.view_gl, window.projection_gl, WINDOW_PX, WINDOW_PX)
     scene.person.seat(HEAD)
-    pose = estimate_head_pose(image, window.camera, 1.0)
+    pose = estimate_head_pose(image, camera_of(window), 1.0)
     assert not pose.found and pose.direction is None and pose.reason == "marker missing"
 
 
@@ -65,7 +66,7 @@ def test_a_face_turned_away_is_not_passed_on(scene):
     window = _window(scene)
     scene.person.face(np.array([0.9, 0.0, -0.3]))  # looking far to the side: markers overlap
     image = scene.render(window.view_gl, window.projection_gl, WINDOW_PX, WINDOW_PX)
-    pose = estimate_head_pose(image, window.camera, float(np.linalg.norm(HEAD)))
+    pose = estimate_head_pose(image, camera_of(window), float(np.linalg.norm(HEAD)))
     truth = scene.person.direction
     scene.person.face(-HEAD)
     if pose.found:  # if it is reported at all, it must be right

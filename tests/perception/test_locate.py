@@ -3,13 +3,14 @@ import dataclasses
 import numpy as np
 import pytest
 
-from jattn.config import GazeConfig
 from jattn.perception.blobs import find_blobs, hue_of, to_hsv
 from jattn.perception.camera import PinholeCamera
 from jattn.perception.locate import AREA_RATIO_RANGE, area_ratio, ball_centre_pixel, locate_ball
+from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
+from tests.eyes import camera_of, render_eyes
 
-LOOK_AT_TABLE = GazeConfig(neck_pitch_deg=30.0)
+LOOK_AT_TABLE = Gaze().turned(neck_pitch=30.0)
 
 
 @pytest.fixture
@@ -20,14 +21,14 @@ def scene(ci_config):
 
 
 def _look(scene, name):
-    (left, right), cameras = scene.render_eyes()
+    (left, right), cameras = render_eyes(scene)
     toy = scene.config.toys[name]
     return locate_ball((to_hsv(left), to_hsv(right)), cameras, hue_of(toy.rgb), toy.radius_m)
 
 
 def test_triangulated_toy_centres_match_the_simulator(scene, record_property):
     truth = scene.true_toy_positions()
-    (left, right), (camera, right_camera) = scene.render_eyes()
+    (left, right), (camera, right_camera) = render_eyes(scene)
     baseline_m = float(np.linalg.norm(right_camera.centre_robot - camera.centre_robot))
     errors_mm = {}
     for name in scene.config.toys:
@@ -58,7 +59,7 @@ def test_out_of_view_toy_is_not_seen(scene):
 
 
 def test_toy_cut_by_the_image_border_is_not_seen(scene):
-    camera = scene.eye_view("left").camera
+    camera = camera_of(scene.eye_view("left"))
     # A point on the left image edge, 40 cm deep: the ball straddles the border.
     ray = np.linalg.solve(camera.K, [0.0, camera.K[1, 2], 1.0]) * 0.4
     scene.move_toy("L", camera.R.T @ (ray - camera.t))
@@ -68,7 +69,7 @@ def test_toy_cut_by_the_image_border_is_not_seen(scene):
 def test_partly_hidden_toy_is_not_seen(scene):
     # Put M just in front of B on B's line of sight from between the eyes: B is half hidden.
     truth = scene.true_toy_positions()
-    eye = np.array([0.02, 0.0, 0.0]) + scene.eye_view("left").camera.centre_robot
+    eye = np.array([0.02, 0.0, 0.0]) + camera_of(scene.eye_view("left")).centre_robot
     direction = (truth["B"] - eye) / np.linalg.norm(truth["B"] - eye)
     offset = np.cross(direction, [0, 1.0, 0]) * 0.04  # sideways by one radius
     scene.move_toy("M", eye + direction * 0.45 + offset)
@@ -84,7 +85,7 @@ def test_partly_hidden_toy_is_not_seen(scene):
 
 def test_mostly_hidden_toy_is_not_seen(scene):
     truth = scene.true_toy_positions()
-    eye = np.array([0.02, 0.0, 0.0]) + scene.eye_view("left").camera.centre_robot
+    eye = np.array([0.02, 0.0, 0.0]) + camera_of(scene.eye_view("left")).centre_robot
     direction = (truth["B"] - eye) / np.linalg.norm(truth["B"] - eye)
     scene.move_toy("M", eye + direction * 0.45)  # M right in front of B: B's rim mostly hidden
     sighting = _look(scene, "B")

@@ -6,11 +6,13 @@ import numpy as np
 import pytest
 
 from jattn.artifacts import load_artifact
+from jattn.artifacts.rbfn import MIXED, training_rows
 from jattn.cli import main
 from jattn.config import load_config
+from jattn.core.seeding import generator
 from jattn.evaluation import closed_loop
+from jattn.learning.attention import networks_from_arrays
 from jattn.learning.rbfn import RBFNetworkRegressor
-from jattn.seeding import generator
 from jattn.stages import collect_headpose, evaluate, train_rbfn, train_reach
 from tests.conftest import CI_CONFIG
 from tests.stages.conftest import CI
@@ -20,13 +22,13 @@ def test_rbfn_artifact_holds_a_network_per_subject_and_the_mixed_one(run_dir):
     rbfn = load_artifact(run_dir, "rbfn", train_rbfn.SCHEMA)
     headpose = load_artifact(run_dir, "headpose", collect_headpose.SCHEMA).arrays
     names = [str(n) for n in headpose["subject_names"]]
-    assert list(rbfn.arrays["network_name"]) == [*names, train_rbfn.MIXED]
+    assert list(rbfn.arrays["network_name"]) == [*names, MIXED]
     for k, name in enumerate(names):
-        rows = train_rbfn.training_rows(rbfn.arrays, name)
+        rows = training_rows(rbfn.arrays, name)
         assert np.all(headpose["subject"][rows] == k) and np.all(headpose["split"][rows] == 0)
-    mixed = train_rbfn.training_rows(rbfn.arrays, train_rbfn.MIXED)
+    mixed = training_rows(rbfn.arrays, MIXED)
     assert len(mixed) == 10 and np.all(headpose["split"][mixed] == 0)
-    networks = train_rbfn.networks_from_arrays(rbfn.arrays)
+    networks = networks_from_arrays(rbfn.arrays)
     assert networks[names[0]].predict(headpose["head_pose"][:3]).shape == (3, 3)
     assert rbfn.arrays["cv_accuracy"].shape == (6, 3, 2)
     assert (run_dir / "figures" / "fig6.png").read_bytes()[:4] == b"\x89PNG"

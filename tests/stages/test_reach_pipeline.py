@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from jattn.artifacts import load_artifact
+from jattn.artifacts.pointing import FAR, REACHABLE, TOY
 from jattn.cli import main
 from jattn.stages import collect_headpose, point, train_reach
 from tests.conftest import CI_CONFIG
@@ -29,8 +30,8 @@ def test_pointing_artifact_and_figures(run_dir):
     arrays, metrics = result.arrays, result.metrics
     starts = arrays["trajectory_start"]
     assert starts[-1] == len(arrays["trajectory_joint_angles"]) == len(arrays["trajectory_seen"])
-    assert set(np.unique(arrays["kind"])) == {point.REACHABLE, point.TOY, point.FAR}
-    far = arrays["kind"] != point.REACHABLE
+    assert set(np.unique(arrays["kind"])) == {REACHABLE, TOY, FAR}
+    far = arrays["kind"] != REACHABLE
     assert metrics["elbow_cut_rate_far"] == pytest.approx(np.mean(arrays["elbow_cut_tick"][far] >= 0))
     assert 0.0 <= metrics["pointing_toy_accuracy"] <= 1.0
     for name in ("LL", "M", "RR", "L", "R", "B"):
@@ -142,3 +143,15 @@ def test_train_reach_warns_when_babbling_never_stretched_the_arm(tmp_path, capsy
     assert any("only 0 of its poses have the elbow near straight" in line for line in warnings)
     metrics = load_artifact(tmp_path / "runs" / "ci", "reach_model", train_reach.SCHEMA).metrics
     assert metrics["pointing_support"] == "poor" and metrics["extended_samples"] == 0
+
+
+def test_draw_redraws_a_stages_figures_from_its_artifacts(run_dir, capsys, monkeypatch):
+    monkeypatch.chdir(run_dir.parent.parent)
+    figure = run_dir / "figures" / "fig2.png"
+    before, stamp = figure.read_bytes(), (run_dir / "pointing.npz").stat().st_mtime_ns
+    figure.unlink()
+    assert main(["draw", "point", *CI]) == 0
+    assert figure.read_bytes() == before  # the same picture, from the same artifact
+    assert (run_dir / "pointing.npz").stat().st_mtime_ns == stamp  # and nothing recomputed
+    assert main(["draw", "babble", *CI]) == 2
+    assert "draw 'babble': no such stage with figures" in capsys.readouterr().err

@@ -4,10 +4,11 @@ import numpy as np
 import pytest
 
 from jattn.config import BabbleConfig, load_config
-from jattn.errors import InputError
-from jattn.stages.babble import draw_pose, look_for_hand
+from jattn.core.errors import InputError
+from jattn.robot.babbling import draw_pose, look_for_hand
+from jattn.robot.robot import Robot
 from jattn.stages.point import far_targets
-from jattn.world.nico.model import ELBOW_FLEXION
+from jattn.world.nico.model import ELBOW_FLEXION, Gaze
 from jattn.world.scene import Scene
 from tests.conftest import DEFAULT_CONFIG
 
@@ -57,10 +58,11 @@ def test_babbling_looks_around_for_a_hand_the_first_look_misses():
     """The arm stretched across the body: out of the first look's view, found by a search look."""
     config = load_config(DEFAULT_CONFIG)
     with Scene(config.world) as scene:
-        scene.set_arm(np.radians([75.0, -40.0, 0.0, 5.0, 0.0, 0.0]))
-        first_only, _, missed = look_for_hand(scene, (config.babble.gaze,))
+        robot = Robot(scene, config)
+        robot.pose_arm(np.radians([75.0, -40.0, 0.0, 5.0, 0.0, 0.0]))
+        first_only, _, missed = look_for_hand(robot, (Gaze.of(config.babble.gaze),))
         assert not first_only.seen and missed == [first_only.reason]
-        looks = (config.babble.gaze, *config.babble.search_gazes)
-        found, index, missed = look_for_hand(scene, looks)
+        looks = tuple(Gaze.of(gaze) for gaze in (config.babble.gaze, *config.babble.search_gazes))
+        found, index, missed = look_for_hand(robot, looks)
         assert found.seen and index > 0 and len(missed) == index
         assert np.linalg.norm(found.position - scene.true_hand_position()) < 0.005

@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from jattn.config import GazeConfig
 from jattn.world.bullet import connect_direct
 from jattn.world.nico import model as nico
+from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
 
 
@@ -34,7 +34,7 @@ def test_urdf_has_the_papers_degrees_of_freedom(tmp_path):
 
 
 def test_left_eye_at_home_is_the_robot_origin(scene):
-    scene.set_gaze(GazeConfig())
+    scene.set_gaze(Gaze())
     np.testing.assert_allclose(scene.true_link_position("left_eye"), 0.0, atol=1e-9)
     np.testing.assert_allclose(scene.true_link_position("right_eye"), [nico.INTERPUPILLARY_M, 0, 0],
                                atol=1e-9)

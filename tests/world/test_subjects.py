@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from jattn.config import CaregiverConfig, SubjectConfig, load_config
-from jattn.learning.social_delay import angle_deg
+from jattn.core.geometry import angle_deg, angles_from_ray_deg
 from jattn.world import subjects
 from tests.conftest import DEFAULT_CONFIG
 
@@ -33,7 +33,7 @@ def test_the_person_reads_the_point_as_a_direction_not_a_distance():
     near = SHOULDER + 0.2 * np.array([-np.sin(np.radians(10)), 0, np.cos(np.radians(10))])
     toys = np.array([far, near])
     assert subjects.attended_toy(SHOULDER, SHOULDER + 0.3 * ray, toys, 3.0, np.random.default_rng(0)) == 0
-    np.testing.assert_allclose(subjects.angles_from_ray_deg(SHOULDER, SHOULDER + ray, toys), [4, 10])
+    np.testing.assert_allclose(angles_from_ray_deg(SHOULDER, SHOULDER + ray, toys), [4, 10])
 
 
 def test_default_subjects_pool_to_the_papers_delay_distribution():

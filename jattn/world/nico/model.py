@@ -11,6 +11,8 @@ import math
 from dataclasses import dataclass
 from xml.sax.saxutils import quoteattr
 
+from jattn.config import GazeConfig
+
 # --- Infant anthropometry (Snyder et al. 1977, ages 10-13.5 months; README.md) ---
 UPPER_ARM_M = 0.147  # shoulder-elbow length
 FOREARM_M = 0.107  # elbow-wrist length
@@ -74,8 +76,30 @@ ELBOW_FLEXION = ELBOW_JOINTS[1]  # 0 = straight (its lower limit): where pointin
 SHOULDER_JOINTS = (0, 1)
 
 
-def head_joints() -> tuple[JointSpec, ...]:
-    return HEAD_JOINTS
+@dataclass(frozen=True)
+class Gaze:
+    """Where Nico's head and eyes are turned: the seven head joints in ``HEAD_JOINTS`` order (deg;
+    positive pitch looks down, positive yaw toward Nico's left)."""
+
+    degrees: tuple[float, ...] = (0.0,) * len(HEAD_JOINTS)
+
+    @classmethod
+    def of(cls, settings: GazeConfig) -> Gaze:
+        """The gaze a config section describes."""
+        return cls(tuple(float(getattr(settings, f"{spec.name}_deg")) for spec in HEAD_JOINTS))
+
+    def angle_deg(self, joint: str) -> float:
+        return self.degrees[_HEAD_INDEX[joint]]
+
+    def turned(self, **degrees: float) -> Gaze:
+        """This gaze with the named joints (``neck_yaw=...``) set to new angles."""
+        values = list(self.degrees)
+        for joint, value in degrees.items():
+            values[_HEAD_INDEX[joint]] = float(value)
+        return Gaze(tuple(values))
+
+
+_HEAD_INDEX = {spec.name: index for index, spec in enumerate(HEAD_JOINTS)}
 
 
 def arm_joint_names(side: str) -> tuple[str, ...]:

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from jattn.seeding import generator
+from jattn.core.seeding import generator
 
 
 def test_same_seed_and_purpose_repeat():

@@ -1,6 +1,6 @@
-"""Scene renders: an observer's view, Nico's two eye images with what its vision found, a preview.
+"""Scene pictures: an observer's view, Nico's two eye images with what its vision found, a preview.
 
-Pure pictures of the world for people; nothing here feeds learning.
+Pure pictures of the world for people (``render``); nothing here feeds learning.
 """
 
 from __future__ import annotations
@@ -10,27 +10,29 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from jattn.artifacts import atomic_write_bytes
+from jattn.artifacts import Artifact
 from jattn.config import Config
-from jattn.perception.blobs import hue_of, to_hsv
-from jattn.perception.locate import locate_ball
+from jattn.figures.images import write_png
+from jattn.robot.robot import EYES, Robot
+from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
 
 
-def run(config: Config, figures_dir: Path) -> list[Path]:
+def render(config: Config, figures_dir: Path) -> list[Path]:
     """Render the configured pose and write PNGs to ``figures_dir``; returns their paths."""
     settings, world = config.render, config.world
     with Scene(world) as scene:
-        scene.set_gaze(settings.gaze)
-        scene.set_arm(np.radians(settings.arm_deg))
+        robot = Robot(scene, config)
+        robot.look(Gaze.of(settings.gaze))
+        robot.pose_arm(np.radians(settings.arm_deg))
         size = (settings.width_px, settings.height_px)
         observer = scene.observer_image(settings.observer_eye_m, settings.observer_target_m, *size)
         preview = scene.observer_image(settings.preview_eye_m, settings.preview_target_m, *size)
-        (left, right), cameras = scene.render_eyes()
-    hsv = (to_hsv(left), to_hsv(right))
+        left, right = (scene.render_view(scene.eye_view(side)) for side in EYES)
+        cameras = robot.cameras()
+        sightings = robot.see_balls({name: (toy.rgb, toy.radius_m) for name, toy in world.toys.items()})
     annotated = [left.copy(), right.copy()]
-    for name, toy in world.toys.items():
-        sighting = locate_ball(hsv, cameras, hue_of(toy.rgb), toy.radius_m)
+    for name, sighting in sightings.items():
         for image, camera in zip(annotated, cameras, strict=True):
             if sighting.seen:
                 uv, _ = camera.project(sighting.position)
@@ -45,11 +47,9 @@ def run(config: Config, figures_dir: Path) -> list[Path]:
         "right_eye.png": right,
         "eyes_perceived.png": np.hstack(annotated),
     }
-    paths = []
-    for name, image in outputs.items():
-        ok, encoded = cv2.imencode(".png", cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
-        assert ok, "PNG encoding cannot fail for a uint8 RGB image"
-        path = figures_dir / name
-        atomic_write_bytes(path, encoded.tobytes())
-        paths.append(path)
-    return paths
+    return [write_png(figures_dir / name, image) for name, image in outputs.items()]
+
+
+def draw(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[Path]:
+    """The ``render`` stage's pictures (it reads no artifact)."""
+    return render(config, run_dir / "figures")

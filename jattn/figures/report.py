@@ -13,9 +13,9 @@ import yaml
 
 from jattn.artifacts import Artifact, atomic_write_bytes
 from jattn.config import Config
-from jattn.errors import InputError
+from jattn.core.errors import InputError
+from jattn.core.timing import FRAME_S
 from jattn.figures.social_delay import WINDOW_S
-from jattn.timing import FRAME_S
 
 PAPER = Path(__file__).resolve().parents[2] / "data" / "paper.yaml"
 FIGURES = (("fig2.png", "Fig. 2: pointing at the six toys"),
@@ -218,3 +218,8 @@ def _figures(run_dir: Path) -> str:
         else:
             lines += [f"*{caption}: not drawn in this run*", ""]
     return "\n".join(lines).rstrip()
+
+
+def draw(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[Path]:
+    """``report.md`` (after the ``evaluate`` stage, from every artifact of the run)."""
+    return [write(run_dir, config, artifacts, load_paper())]

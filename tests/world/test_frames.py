@@ -1,6 +1,6 @@
 import numpy as np
 
-from jattn.frames import ROBOT_ORIGIN_WORLD, robot_to_world, world_from_robot_matrix, world_to_robot
+from jattn.world.frames import ROBOT_ORIGIN_WORLD, robot_to_world, world_from_robot_matrix, world_to_robot
 
 
 def test_robot_axes_are_right_down_forward():

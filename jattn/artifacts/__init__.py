@@ -24,18 +24,7 @@ import numpy as np
 import yaml
 
 from jattn import __version__
-from jattn.errors import InputError
-
-# Which command writes each artifact: the hint in every "rerun ..." message.
-PRODUCED_BY = {
-    "babble": "jattn babble",
-    "reach_model": "jattn train-reach",
-    "pointing": "jattn point",
-    "reach_curve": "jattn reach-curve",
-    "headpose": "jattn collect-headpose",
-    "rbfn": "jattn train-rbfn",
-    "evaluation": "jattn evaluate",
-}
+from jattn.core.errors import InputError
 
 # A fixed zip timestamp (the earliest zip can store) makes npz bytes depend on the data only.
 _ZIP_EPOCH = (1980, 1, 1, 0, 0, 0)
@@ -128,13 +117,14 @@ def write_artifact(
     return npz_path
 
 
-def load_artifact(run_dir: Path, name: str, schema: str,
-                  config: dict[str, Any] | None = None) -> Artifact:
+def load_artifact(run_dir: Path, name: str, schema: str, config: dict[str, Any] | None = None,
+                  rerun: str = "the stage that writes it") -> Artifact:
     """Load and verify ``run_dir/name.{npz,yaml}``.
 
     Args:
         config: config sections the caller works with; each must equal the section
             the artifact was made with (e.g. ``world``: a model of another body is stale).
+        rerun: the command that writes it, for the messages (the stage registry knows it).
 
     Raises:
         InputError: missing files, unreadable YAML, a schema of another name or
@@ -142,7 +132,6 @@ def load_artifact(run_dir: Path, name: str, schema: str,
             input artifact that changed since this one was made, or a config
             section that differs from the one it was made with.
     """
-    rerun = PRODUCED_BY.get(name, "the stage that writes it")
     npz_path, yaml_path = run_dir / f"{name}.npz", run_dir / f"{name}.yaml"
     for path in (npz_path, yaml_path):
         if not path.is_file():
@@ -186,9 +175,14 @@ def _check_schema(yaml_path: Path, found: str, expected: str, rerun: str) -> Non
 
 
 def _atomic_write(path: Path, data: bytes) -> None:
-    """Write to a temporary file in the same folder, then rename over ``path``."""
+    """Write to a temporary file in the same folder, then rename over ``path``.
+
+    The file gets the mode ``open()`` would give it (0666 less the umask), not the private
+    0600 of a temporary file, so that a shared ``runs/`` folder stays readable.
+    """
     handle, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.fchmod(handle, 0o666 & ~_umask())
         with os.fdopen(handle, "wb") as tmp:
             tmp.write(data)
             tmp.flush()
@@ -197,6 +191,12 @@ def _atomic_write(path: Path, data: bytes) -> None:
     except BaseException:
         Path(tmp_name).unlink(missing_ok=True)
         raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)  # the only way to read it is to set it
+    os.umask(mask)
+    return mask
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> None:

@@ -1,0 +1,60 @@
+"""The caregiver-led episode: she looks at a toy of her own choosing, Nico watches her head.
+
+She decides ``evaluate.closed_loop_onset_s`` into the episode and turns with the same
+head model as her responses to Nico's points (``world/subjects.plan_response``), with
+no arm to follow. Nico tracks her at 10 Hz from the rendered images until her head
+settles (``social_delay.settled_pose``) or ``closed_loop_watch_s`` runs out. The closed
+loop uses it today; learners that watch instead of point will too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from jattn.config import Config, SubjectConfig
+from jattn.core.timing import FRAME_S
+from jattn.episodes.audience import Audience
+from jattn.learning.social_delay import settled_pose
+from jattn.robot.robot import Robot
+from jattn.world import subjects as behaviour
+
+
+@dataclass(frozen=True)
+class Watch:
+    """What Nico read: her settled pose (None: it never settled), how long after her decision
+    (s, NaN if never), and -- for scoring -- her true head direction then."""
+
+    pose: np.ndarray | None
+    settle_s: float
+    true_pose: np.ndarray
+
+
+def watch_her(robot: Robot, audience: Audience, subject: SubjectConfig, toy_m: np.ndarray,
+              config: Config, rng: np.random.Generator) -> Watch:
+    """She turns to the toy at ``toy_m``; Nico tracks her until her head settles."""
+    settings = config.evaluate
+    onset = settings.closed_loop_onset_s
+    # She decides at `onset`; with no arm to follow, her response starts from there.
+    plan = behaviour.plan_response(config.caregiver, subject, audience.head_m, audience.eyes_m, toy_m,
+                                   onset, onset, rng)
+    times = np.arange(0.0, onset + settings.closed_loop_watch_s + 1e-9, FRAME_S)
+    truth = plan.directions_at(times)
+    tracked = np.full_like(truth, np.nan)
+    neutral = None
+    for frame, now in enumerate(times):
+        audience.person.face(truth[frame])
+        tracked[frame] = robot.track_head(audience.windows, audience.head_m)
+        if now < onset:
+            continue
+        if neutral is None:
+            before = tracked[:frame][np.all(np.isfinite(tracked[:frame]), axis=1)]
+            if not len(before):
+                return Watch(None, np.nan, truth[-1])
+            neutral = before.mean(axis=0) / np.linalg.norm(before.mean(axis=0))
+        pose = settled_pose(tracked[:frame + 1], neutral, config.caregiver.rest_threshold_deg,
+                            settings.settle_window_frames, settings.settle_deg)
+        if pose is not None:
+            return Watch(pose, float(now - onset), truth[frame])
+    return Watch(None, np.nan, truth[-1])

@@ -1,0 +1,80 @@
+"""The robot-led episode of paper III-B: Nico points at a toy, the caregiver looks, Nico watches.
+
+Nico has looked at the caregiver (``audience.engage``), looks down at the toy (its
+position recorded once per run by stereo vision: the toys do not move), looks back,
+points with the trained model and no visual feedback -- signalling start, arm
+stopped and, after ``hold_s``, retract -- and tracks her head at 10 Hz meanwhile.
+Which toy she looks at follows from where Nico's arm really points
+(``world.subjects.attended_toy``); how her head moves, from her response model.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from jattn.config import CollectConfig, Config, SubjectConfig
+from jattn.core.timing import FRAME_S
+from jattn.episodes.audience import Audience, Table
+from jattn.learning.social_delay import estimate_delay
+from jattn.robot.robot import Robot
+from jattn.world import subjects as behaviour
+
+
+@dataclass(frozen=True)
+class Episode:
+    """One point and the caregiver's response, at 10 Hz (times in s from the episode start)."""
+
+    subject: int
+    split: int
+    toy: int  # the toy Nico pointed at: its label
+    attended: int  # the toy she looked at (scoring only)
+    toy_position_m: np.ndarray  # as Nico recorded it
+    times_s: np.ndarray
+    tracked: np.ndarray  # (T, 3) her head direction as Nico tracked it (NaN: lost)
+    truth: np.ndarray  # (T, 3) the simulator's (scoring only)
+    start_s: float
+    complete_s: float  # the arm stops
+    retract_s: float
+    delay_true_s: float
+    delay_estimated_s: float
+
+
+def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectConfig, config: Config,
+              rng: np.random.Generator, subject_index: int = 0, split: int = 0) -> Episode:
+    """Point at a random toy for ``subject`` and watch her respond."""
+    settings, caregiver = config.collect, config.caregiver
+    toy = int(rng.integers(len(table.perceived_m)))
+    rest = np.clip(robot.rest_rad + np.radians(rng.normal(0, settings.start_jitter_deg, 6)),
+                   robot.arm.lower_rad, robot.arm.upper_rad)
+    arm = robot.reach(table.perceived_m[toy], seeing=False, start_rad=rest)
+    attended = behaviour.attended_toy(table.shoulder_m, robot.scene.true_hand_position(), table.true_m,
+                                      caregiver.ambiguity_deg, rng)
+    start_s = settings.look_at_toy_s + settings.before_point_s
+    complete_s = start_s + arm.ticks * FRAME_S
+    retract_s = complete_s + settings.hold_s
+    truth = behaviour.episode(caregiver, subject, audience.head_m, audience.eyes_m, table.true_m[attended],
+                              attended, start_s, complete_s, complete_s + settings.after_point_s, rng)
+    tracked = np.full_like(truth.directions, np.nan)
+    for frame, now in enumerate(truth.times_s):
+        if now < settings.look_at_toy_s:
+            continue  # Nico is looking at the toy, not at the caregiver
+        robot.pose_arm(arm_pose(arm.joint_angles, rest, now, start_s, retract_s, settings))
+        audience.person.face(truth.directions[frame])
+        tracked[frame] = robot.track_head(audience.windows, audience.head_m)
+    estimated = estimate_delay(truth.times_s, tracked, start_s, complete_s,
+                               caregiver.rest_threshold_deg, settings.box_filter_frames)
+    return Episode(subject_index, split, toy, attended, table.perceived_m[toy], truth.times_s,
+                   tracked, truth.directions, start_s, complete_s, retract_s, truth.delay_s, estimated)
+
+
+def arm_pose(trajectory: np.ndarray, rest: np.ndarray, now: float, start_s: float, retract_s: float,
+             settings: CollectConfig) -> np.ndarray:
+    """Where the arm is at ``now``: resting, along the point's 10 Hz trajectory, held, retracting."""
+    if now < start_s:
+        return rest
+    if now < retract_s:
+        return trajectory[min(int(round((now - start_s) / FRAME_S)), len(trajectory) - 1)]
+    fraction = min((now - retract_s) / settings.retract_s, 1.0)
+    return trajectory[-1] + fraction * (rest - trajectory[-1])

@@ -1,0 +1,232 @@
+"""The pipeline's stages, each declared once: the CLI, the artifact map and the Makefile follow.
+
+A ``Stage`` names its command, the module that computes it (``SCHEMA`` and ``run``),
+the artifact it writes, the config sections it reads, the upstream artifacts it
+loads (and which of their config sections must match), its extra command-line
+options and the figures drawn from its outputs. ``jattn.cli`` makes a typer command
+of each; ``python -m jattn.registry makefile`` writes ``stages.mk``, the Makefile's
+per-stage rules (a test checks it is current).
+
+Adding a stage: a module in ``jattn/stages/`` (``SCHEMA``, ``run(config, <inputs>...,
+progress)`` returning arrays and metrics), its config section in ``config.py``, and an
+entry in ``STAGES`` below; then ``make registry`` (rewrites ``stages.mk``).
+
+Modules are named by dotted path and imported only when a stage runs, so that
+``jattn --help`` needs none of numpy, PyBullet or OpenCV.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from types import ModuleType
+from typing import Any
+
+from jattn.core.errors import InputError
+
+
+@dataclass(frozen=True)
+class Input:
+    """An upstream artifact a stage loads."""
+
+    artifact: str
+    match: tuple[str, ...] = ("world",)  # config sections that must equal those it was made with
+    to_run: bool = True  # passed to ``run``; else loaded to check it (and for the figures)
+
+
+@dataclass(frozen=True)
+class Figure:
+    """Files drawn from a stage's artifacts by ``draw(config, artifacts, run_dir)``."""
+
+    draw: str  # "module:function"
+    files: tuple[str, ...]  # under runs/<run>/ (for the Makefile)
+    sections: tuple[str, ...] = ()  # config sections the drawing reads beyond the stage's
+
+
+@dataclass(frozen=True)
+class Option:
+    """A stage's own command-line option: its value becomes config overrides or a ``run`` keyword."""
+
+    flag: str
+    help: str
+    kind: type = str
+    repeatable: bool = False
+    minimum: int | None = None
+    overrides: Callable[[Any], list[str]] | None = None
+    keyword: str | None = None
+    parse: Callable[[Any], Any] = lambda value: value
+
+    @property
+    def name(self) -> str:
+        return self.flag.lstrip("-").replace("-", "_")
+
+
+@dataclass(frozen=True)
+class Stage:
+    command: str
+    help: str
+    module: str | None  # has SCHEMA and run(); None: a stage that only draws
+    artifact: str | None
+    sections: tuple[str, ...]
+    inputs: tuple[Input, ...] = ()
+    options: tuple[Option, ...] = ()
+    figures: tuple[Figure, ...] = ()
+    summary: tuple[str, ...] | None = None  # metrics shown after writing (None: all)
+    afterword: str | None = None  # "module:function" (arrays) -> lines to print
+
+    def load(self) -> ModuleType:
+        return importlib.import_module(self.module)
+
+    @property
+    def target(self) -> str:
+        """What the Makefile builds for it: its artifact, else its first figure file."""
+        return f"{self.artifact}.npz" if self.artifact else self.figures[0].files[0]
+
+
+def _samples(value: int) -> list[str]:
+    return [f"babble.samples={value}"]
+
+
+def _point(text: str) -> tuple[float, float, float]:
+    """``"x,y,z"`` -> three finite floats, or a bad-input error naming the flag."""
+    parts = text.split(",")
+    try:
+        values = tuple(float(part) for part in parts)
+    except ValueError:
+        values = ()
+    if len(values) != 3 or not all(value == value and abs(value) != float("inf") for value in values):
+        raise InputError(f"--target {text!r}: expected three finite numbers X,Y,Z (m, robot frame)")
+    return values
+
+
+def _delay(text: str) -> list[str]:
+    """``--delay 2.0`` / ``--delay learned`` as config overrides, refusing anything else."""
+    if text.strip() == "learned":
+        return ["collect.extraction=learned"]
+    try:
+        seconds = float(text)
+    except ValueError:
+        seconds = float("nan")
+    if not (seconds >= 0 and seconds < 20):
+        raise InputError(f"--delay {text!r}: expected seconds in [0, 20) or 'learned'")
+    return ["collect.extraction=fixed", f"collect.extraction_delay_s={seconds}"]
+
+
+def _names(text: str) -> list[str]:
+    return [name.strip() for name in text.split(",") if name.strip()]
+
+
+STAGES: tuple[Stage, ...] = (
+    Stage("babble", "Motor babbling: random arm poses, the hand located by stereo vision.",
+          "jattn.stages.babble", "babble", ("run", "world", "babble"),
+          options=(Option("--samples", "Babbling samples [default: babble.samples].", int, minimum=1,
+                          overrides=_samples),)),
+    Stage("train-reach", "Learn the arm's forward model from babbling (network chosen by cross-validation).",
+          "jattn.stages.train_reach", "reach_model", ("run", "world", "babble", "forward_model"),
+          inputs=(Input("babble"),)),
+    Stage("point", "Reach for targets in reach, point at the toys and at targets beyond reach; Fig. 2.",
+          "jattn.stages.point", "pointing", ("run", "world", "point"),
+          inputs=(Input("reach_model"),),
+          options=(Option("--target", "Also reach/point at X,Y,Z (m, robot frame; repeatable).",
+                          repeatable=True, keyword="extra_targets",
+                          parse=lambda texts: [_point(text) for text in texts]),),
+          figures=(Figure("jattn.figures.fig2:draw", ("figures/fig2.png",), ("render",)),),
+          afterword="jattn.stages.point:describe_given"),
+    Stage("reach-curve", "Forward-model and reaching error against the babbling budget (reach_curve.png).",
+          "jattn.stages.reach_curve", "reach_curve",
+          ("run", "world", "babble", "forward_model", "point", "curve"),
+          figures=(Figure("jattn.figures.reach_curve:draw", ("figures/reach_curve.png",)),)),
+    Stage("collect-headpose", "Point for simulated caregivers, track their heads, measure the social "
+          "delay; Figs 4-5.", "jattn.stages.collect_headpose", "headpose",
+          ("run", "world", "point", "caregiver", "collect"),
+          inputs=(Input("pointing", to_run=False), Input("reach_model")),
+          options=(Option("--delay", "Extract the head pose this many s after the arm stops, or "
+                          "'learned' [default: collect.extraction_delay_s].", overrides=_delay),
+                   Option("--subjects", "Comma-separated subject names [default: all of "
+                          "caregiver.subjects].", keyword="only", parse=_names)),
+          figures=(Figure("jattn.figures.social_delay:draw", ("figures/fig4.png", "figures/fig5.png")),)),
+    Stage("train-rbfn", "Train the joint-attention networks (head pose -> toy), spread and goal by CV; "
+          "Fig. 6.", "jattn.stages.train_rbfn", "rbfn", ("run", "rbfn"),
+          inputs=(Input("headpose"),),
+          figures=(Figure("jattn.figures.attention:draw_networks", ("figures/fig6.png",)),)),
+    Stage("evaluate", "The paper's protocols with peers and the Bayes bound, the closed loop; Figs 7-8, "
+          "report.md.", "jattn.stages.evaluate", "evaluation",
+          ("run", "world", "point", "caregiver", "rbfn", "evaluate"),
+          # The Bayes bound and the closed loop re-enact the caregivers: with the model the data
+          # came from, or not at all. The protocols retrain with the networks' own procedure.
+          inputs=(Input("headpose", ("world", "caregiver")), Input("rbfn", ("rbfn",)), Input("reach_model"),
+                  Input("pointing", to_run=False), Input("babble", to_run=False)),
+          figures=(Figure("jattn.figures.attention:draw_evaluation", ("figures/fig7.png", "figures/fig8.png")),
+                   Figure("jattn.figures.report:draw", ("report.md",))),
+          summary=("same_subject_accuracy", "cross_subject_accuracy", "mixed_accuracy",
+                   "same_subject_accuracy_bayes", "mixed_accuracy_bayes", "mixed_misclassified",
+                   "closed_loop_success_rate")),
+    Stage("render", "PNGs of the scene: an observer's view, each of Nico's eyes, and Nico's preview.",
+          None, None, ("run", "world", "render"),
+          figures=(Figure("jattn.figures.scene:draw", ("figures/observer.png", "figures/left_eye.png",
+                                                       "figures/right_eye.png", "figures/eyes_perceived.png",
+                                                       "figures/nico_preview.png")),)),
+)
+
+
+def stage(command: str) -> Stage:
+    return next(item for item in STAGES if item.command == command)
+
+
+def producer(artifact: str) -> Stage:
+    """The stage that writes ``artifact``."""
+    return next(item for item in STAGES if item.artifact == artifact)
+
+
+def resolve(dotted: str) -> Callable[..., Any]:
+    """``"module:function"`` -> the function."""
+    module, _, name = dotted.partition(":")
+    return getattr(importlib.import_module(module), name)
+
+
+def makefile() -> str:
+    """``stages.mk``: a rule per stage, a redraw rule per figure that reads config sections of its
+    own (so that editing one redraws it without rerunning the stage), and the variables the
+    Makefile builds ``all`` from."""
+    from jattn.config import Config  # not at import: ``jattn --help`` needs no config
+
+    names = [field.name for field in dataclasses.fields(Config)]
+    rules, targets = [], []
+    for item in STAGES:
+        upstream = [f"$(RUNDIR)/{inp.artifact}.npz" for inp in item.inputs]
+        prerequisites = [*upstream, f"$(call section,{' '.join(item.sections)})", "$(SOURCES)"]
+        if not upstream:
+            prerequisites.append("$(INSTALLED)")
+        written = [file for figure in item.figures for file in figure.files if file != item.target]
+        rules.append(f"# {item.command}: {item.help}")
+        if written:
+            rules.append(f"# Also writes {', '.join(written)}.")
+        rules += [f"TARGET_{item.command.replace('-', '_')} := $(RUNDIR)/{item.target}",
+                  f"$(RUNDIR)/{item.target}: {' '.join(prerequisites)}",
+                  f"\t$(JATTN) {item.command} $(COMMON)", ""]
+        targets.append(f"$(RUNDIR)/{item.target}")
+        for figure in (figure for figure in item.figures if figure.sections and item.artifact):
+            drawn = f"$(RUNDIR)/{figure.files[0]}"
+            sections = [name for name in names if name in figure.sections]
+            rules += [f"# {item.command}'s {figure.files[0]} also reads `{' '.join(sections)}`: redrawn alone.",
+                      f"{drawn}: $(RUNDIR)/{item.artifact}.npz $(call section,{' '.join(sections)}) $(SOURCES)",
+                      f"\t$(JATTN) draw {item.command} $(COMMON)", ""]
+            targets.append(drawn)
+    head = ["# Generated by `python -m jattn.registry makefile` from jattn/registry.py: do not edit.",
+            f"SECTION_NAMES := {' '.join(names)}", f"STAGE_TARGETS := {' '.join(targets)}", ""]
+    return "\n".join(head + rules)
+
+
+def main(argv: list[str]) -> int:
+    if argv != ["makefile"]:
+        print("usage: python -m jattn.registry makefile", file=sys.stderr)
+        return 2
+    sys.stdout.write(makefile())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

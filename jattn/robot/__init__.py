@@ -1,0 +1,1 @@
+"""Nico as one thing: its body in the scene, its senses, its learned arm."""

@@ -1,0 +1,155 @@
+"""Nico: one object for its body in the scene, its eyes and its learned arm (robot frame, m, rad).
+
+Every stage that needs Nico builds a ``Robot`` from a scene, the config and (once
+it has learned one) the reach model; what Nico does -- look, see its hand or a
+toy, reach or point with or without watching its hand, find and track a face --
+is a method here, written once. Nothing here reads the simulator's ground truth.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from jattn.config import Config, ToyConfig
+from jattn.core.errors import InputError
+from jattn.learning.forward_model import ForwardModel, model_from_arrays
+from jattn.learning.reaching import ReachResult, reach
+from jattn.perception.blobs import hue_of, to_hsv
+from jattn.perception.camera import PinholeCamera
+from jattn.perception.headpose import WINDOW_PX, estimate_head_pose
+from jattn.perception.locate import Sighting, locate_ball
+from jattn.robot.gaze import look_at
+from jattn.world.nico.model import Gaze
+from jattn.world.scene import EyeView, Scene
+
+EYES = ("left", "right")
+
+
+@dataclass(frozen=True)
+class Arm:
+    """The learned arm: its forward model and the joint range that model is valid in (rad)."""
+
+    model: ForwardModel
+    lower_rad: np.ndarray
+    upper_rad: np.ndarray
+
+    @classmethod
+    def from_arrays(cls, arrays: dict[str, np.ndarray]) -> Arm:
+        """From a ``reach_model`` artifact's arrays."""
+        return cls(model_from_arrays(arrays), arrays["joint_lower_rad"], arrays["joint_upper_rad"])
+
+
+class Robot:
+    """Nico in ``scene``. ``arm`` is needed to reach and point, not to babble or look."""
+
+    def __init__(self, scene: Scene, config: Config, arm: Arm | None = None):
+        self.scene, self.config, self.arm = scene, config, arm
+        self.rest_rad = np.radians(config.point.start_deg)  # the arm resting, bent, in front
+        # Reaching and watching: eyes pitched down, the neck does the rest (``look_at``).
+        self.base_gaze = Gaze().turned(eye_pitch=config.point.eye_pitch_deg)
+
+    # --- looking and seeing ----------------------------------------------------------------
+
+    def look(self, gaze: Gaze) -> None:
+        self.scene.set_gaze(gaze)
+
+    def look_at(self, target_m: np.ndarray) -> Gaze:
+        """Foveate a robot-frame point (neck yaw and pitch); returns the gaze."""
+        return look_at(self.scene, target_m, self.base_gaze)
+
+    def cameras(self) -> tuple[PinholeCamera, PinholeCamera]:
+        """Both eyes' camera models as the head is turned now (left, right)."""
+        left, right = (PinholeCamera.of_view(self.scene.eye_view(side)) for side in EYES)
+        return left, right
+
+    def eyes_centre_m(self) -> np.ndarray:
+        """Midway between the two eyes' focal points."""
+        return np.mean([camera.centre_robot for camera in self.cameras()], axis=0)
+
+    def see_balls(self, balls: dict[str, tuple[tuple[float, ...], float]]) -> dict[str, Sighting]:
+        """Stereo vision looking, in one frame of both eyes, for balls (name: colour, radius m)."""
+        images = [to_hsv(self.scene.render_view(self.scene.eye_view(side))) for side in EYES]
+        cameras = self.cameras()
+        return {name: locate_ball((images[0], images[1]), cameras, hue_of(rgb), radius_m)
+                for name, (rgb, radius_m) in balls.items()}
+
+    def see_ball(self, rgb: tuple[float, ...], radius_m: float) -> Sighting:
+        """Stereo vision looking for a ball of this colour and size in both eyes' images."""
+        return self.see_balls({"ball": (rgb, radius_m)})["ball"]
+
+    def see_hand(self) -> Sighting:
+        """Where the eyes see Nico's own (configured) hand, as it is posed now."""
+        marker, arm = self.config.world.hand_marker, self.config.world.arm
+        return self.see_ball(marker.right_rgb if arm == "right" else marker.left_rgb, marker.radius_m)
+
+    def perceive_toys(self) -> list[np.ndarray]:
+        """Each toy's position by stereo vision: found from a look at the table, refined foveated.
+
+        Raises:
+            InputError: a toy that Nico cannot see (a config problem: toys off the table or hidden).
+        """
+        positions = []
+        for name, toy in self.config.world.toys.items():
+            self.look(Gaze.of(self.config.point.table_gaze))
+            first = self._see_toy(toy)
+            if not first.seen:
+                raise InputError(f"world.toys.{name}: Nico cannot see this toy ({first.reason}) when "
+                                 "looking at the table (point.table_gaze); move it")
+            self.look_at(first.position)
+            second = self._see_toy(toy)
+            positions.append((second if second.seen else first).position)
+        return positions
+
+    def _see_toy(self, toy: ToyConfig) -> Sighting:
+        return self.see_ball(toy.rgb, toy.radius_m)
+
+    # --- the arm ---------------------------------------------------------------------------
+
+    def pose_arm(self, joint_angles_rad: np.ndarray) -> np.ndarray:
+        """Put the arm there (clipped to the joint limits); returns the angles set."""
+        return self.scene.set_arm(joint_angles_rad)
+
+    def reach(self, target_m: np.ndarray, seeing: bool, start_rad: np.ndarray | None = None) -> ReachResult:
+        """Reach for (beyond reach: point at) ``target_m`` with the learned arm, from rest unless
+        ``start_rad``; ``seeing``: the hand estimate is the eyes' whenever they see it."""
+        if self.arm is None:
+            raise ValueError("this Robot has no learned arm to reach with")
+        start = self.rest_rad if start_rad is None else start_rad
+        return reach(self.arm.model, target_m, start, self.arm.lower_rad, self.arm.upper_rad,
+                     self._mover(seeing), self.config.point.controller)
+
+    def _mover(self, seeing: bool) -> Callable[[np.ndarray], np.ndarray | None]:
+        """The controller's ``move``: pose the arm, and return the hand if watched and seen."""
+        def move(theta: np.ndarray) -> np.ndarray | None:
+            self.scene.set_arm(theta)
+            return self.see_hand().position if seeing else None
+        return move
+
+    # --- a face ------------------------------------------------------------------------------
+
+    def face_windows(self, head_m: np.ndarray) -> list[EyeView]:
+        """Each eye's window around a face at ``head_m`` (valid while the head holds still)."""
+        windows = []
+        for side, camera in zip(EYES, self.cameras(), strict=True):
+            uv, _ = camera.project(head_m)
+            corner = (int(round(uv[0, 0])) - WINDOW_PX // 2, int(round(uv[0, 1])) - WINDOW_PX // 2)
+            windows.append(self.scene.window_view(side, corner, (WINDOW_PX, WINDOW_PX)))
+        return windows
+
+    def track_head(self, windows: list[EyeView], head_m: np.ndarray) -> np.ndarray:
+        """The face direction from both windows (their mean; one eye's if the other lost it; NaN
+        if both did)."""
+        found = []
+        for view in windows:
+            camera = PinholeCamera.of_view(view)
+            pose = estimate_head_pose(self.scene.render_view(view), camera,
+                                      float(np.linalg.norm(head_m - camera.centre_robot)))
+            if pose.found:
+                found.append(pose.direction)
+        if not found:
+            return np.full(3, np.nan)
+        mean = np.mean(found, axis=0)
+        return mean / np.linalg.norm(mean)
