@@ -300,3 +300,6 @@ render:
   # A close view of Nico from in front and to its right, for the model's README.
   preview_eye_m: [0.3, 0.0, 0.6]
   preview_target_m: [0.0, 0.1, 0.05]
+  # jattn video: from Nico's right, above the table, Nico and the caregiver both in view.
+  video_eye_m: [1.1, -0.45, 0.6]
+  video_target_m: [0.0, 0.0, 0.55]

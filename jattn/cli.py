@@ -78,6 +78,10 @@ def _command(item: Stage):
     """A typer command for ``item``: its own options first, then the common ones."""
     parameters = []
     for option in item.options:
+        if option.kind is bool:  # a flag: present or not
+            flag = Annotated[bool, typer.Option(option.flag, help=option.help)]
+            parameters.append((option.name, flag, False))
+            continue
         kind = list[str] | None if option.repeatable else option.kind | None
         extra = {"min": option.minimum} if option.minimum is not None else {}
         parameters.append((option.name, Annotated[kind, typer.Option(option.flag, help=option.help, **extra)],
@@ -242,6 +246,50 @@ def import_headpose(
                           config=cfg.section(*item.sections), metrics=metrics)
     _say(quiet, f"wrote {path}: {metrics['samples']} samples of {len(arrays['subject_names'])} subjects "
                 f"from {file}")
+
+
+@app.command()
+def video(
+    episode: Annotated[int | None, typer.Option("--episode", min=0, help="The episode to film (its index in "
+                                                "headpose.npz, as in headpose.csv).")] = None,
+    subject: Annotated[str | None, typer.Option("--subject", help="Film her first episode (with --toy: her "
+                                                "first at that toy).")] = None,
+    toy: Annotated[str | None, typer.Option("--toy", help="A toy's name in world.toys (e.g. M).")] = None,
+    out: Annotated[Path | None, typer.Option("--out", help="The MP4 to write, for one episode [default: "
+                                             "runs/<run>/videos/<subject>_episode<K>.mp4].")] = None,
+    closed_loop: Annotated[bool, typer.Option("--closed-loop", help="Then one caregiver-led trial with the "
+                                              "same caregiver (needs rbfn.npz).")] = False,
+    gif: Annotated[bool, typer.Option("--gif", help="Also a half-size GIF beside each MP4.")] = False,
+    gui: Annotated[bool, typer.Option("--gui", help="Show it in PyBullet's window too, in real time "
+                                      "(needs a display).")] = False,
+    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
+    verbose: VerboseOpt = False, quiet: QuietOpt = False,
+) -> None:
+    """Film robot-led episodes of a run as MP4 (10 frames per simulated second): the observer's view,
+    Nico's eyes with what it detects, her head speed as in Fig. 4 [default: one episode per
+    caregiver style, the one Fig. 4 shows]."""
+    from jattn.artifacts import load_artifact
+    from jattn.core.progress import progress_bar
+    from jattn.figures import video as films
+    from jattn.world.bullet import require_display
+
+    if gui:
+        require_display()
+    cfg = _load_config({"config": config, "set_": set_, "seed": seed, "run": run}, [])
+    run_dir = RUNS / cfg.run.name
+    collect = stage("collect-headpose")
+    headpose = load_artifact(run_dir, "headpose", collect.load().SCHEMA, cfg.section(*collect.sections),
+                             rerun="jattn collect-headpose")
+    reach_model = load_artifact(run_dir, "reach_model", stage("train-reach").load().SCHEMA,
+                                cfg.section("world"), rerun="jattn train-reach")
+    rbfn = None
+    if closed_loop:
+        rbfn = load_artifact(run_dir, "rbfn", stage("train-rbfn").load().SCHEMA, cfg.section("run", "rbfn"),
+                             rerun="jattn train-rbfn")
+    chosen = films.episodes_to_film(headpose.arrays, list(cfg.world.toys), episode, subject, toy)
+    for path in films.film(cfg, run_dir, headpose, reach_model, rbfn, chosen, out, gif, gui,
+                           progress_bar("video", quiet), lambda text: _say(quiet, text)):
+        _say(quiet, f"wrote {path}")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -353,6 +353,8 @@ class RenderConfig:
     fig2_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.15, 0.35))
     preview_eye_m: tuple[float, ...] = _range(length=3, default=(0.3, 0.0, 0.6))
     preview_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.1, 0.05))
+    video_eye_m: tuple[float, ...] = _range(length=3, default=(1.1, -0.45, 0.6))
+    video_target_m: tuple[float, ...] = _range(length=3, default=(0.0, 0.0, 0.55))
     width_px: int = _range(ge=32, le=2048, default=640)
     height_px: int = _range(ge=24, le=2048, default=480)
 

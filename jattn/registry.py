@@ -121,11 +121,24 @@ def _names(text: str) -> list[str]:
     return [name.strip() for name in text.split(",") if name.strip()]
 
 
+def _gui(wanted: bool) -> bool:
+    """``--gui``: refused at once (before any work) where there is no display."""
+    from jattn.world.bullet import require_display
+
+    if wanted:
+        require_display()
+    return wanted
+
+
+GUI = Option("--gui", "Show the world in PyBullet's window, in real time (needs a display).", bool,
+             keyword="gui", parse=_gui)
+
+
 STAGES: tuple[Stage, ...] = (
     Stage("babble", "Motor babbling: random arm poses, the hand located by stereo vision.",
           "jattn.stages.babble", "babble", ("run", "world", "babble"),
           options=(Option("--samples", "Babbling samples [default: babble.samples].", int, minimum=1,
-                          overrides=_samples),)),
+                          overrides=_samples), GUI)),
     Stage("train-reach", "Learn the arm's forward model from babbling (network chosen by cross-validation).",
           "jattn.stages.train_reach", "reach_model", ("run", "world", "babble", "forward_model"),
           inputs=(Input("babble"),)),
@@ -134,7 +147,7 @@ STAGES: tuple[Stage, ...] = (
           inputs=(Input("reach_model"),),
           options=(Option("--target", "Also reach/point at X,Y,Z (m, robot frame; repeatable).",
                           repeatable=True, keyword="extra_targets",
-                          parse=lambda texts: [_point(text) for text in texts]),),
+                          parse=lambda texts: [_point(text) for text in texts]), GUI),
           figures=(Figure("jattn.figures.fig2:draw", ("figures/fig2.png",), ("render",)),),
           afterword="jattn.stages.point:describe_given"),
     Stage("reach-curve", "Forward-model and reaching error against the babbling budget (reach_curve.png).",
@@ -148,7 +161,7 @@ STAGES: tuple[Stage, ...] = (
           options=(Option("--delay", "Extract the head pose this many s after the arm stops, or "
                           "'learned' [default: collect.extraction_delay_s].", overrides=_delay),
                    Option("--subjects", "Comma-separated subject names [default: all of "
-                          "caregiver.subjects].", keyword="only", parse=_names)),
+                          "caregiver.subjects].", keyword="only", parse=_names), GUI),
           figures=(Figure("jattn.figures.social_delay:draw", ("figures/fig4.png", "figures/fig5.png")),)),
     Stage("train-rbfn", "Train the joint-attention networks (head pose -> toy), spread and goal by CV; "
           "Fig. 6.", "jattn.stages.train_rbfn", "rbfn", ("run", "rbfn"),

@@ -52,5 +52,6 @@ def calibrate(robot: Robot, audience: Audience, table: Table, frames: int, neigh
     for k, direction in enumerate(truth):
         audience.person.face(direction)
         tracked[k] = robot.track_head()
+        robot.scene.frame()
     audience.person.face(robot.eyes_centre_m() - audience.head_m)  # back to looking at Nico
     return TrackerModel.fit(truth, tracked, neighbours, rng=rng), truth, tracked

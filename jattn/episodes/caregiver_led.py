@@ -16,6 +16,7 @@ import numpy as np
 from jattn.config import Config, SubjectConfig
 from jattn.core.timing import FRAME_S
 from jattn.episodes.audience import Audience
+from jattn.episodes.robot_led import Watcher
 from jattn.learning.social_delay import settled_pose
 from jattn.robot.robot import Robot
 from jattn.world import subjects as behaviour
@@ -32,8 +33,9 @@ class Watch:
 
 
 def watch_her(robot: Robot, audience: Audience, subject: SubjectConfig, toy_m: np.ndarray,
-              config: Config, rng: np.random.Generator) -> Watch:
-    """She turns to the toy at ``toy_m``; Nico tracks her until her head settles."""
+              config: Config, rng: np.random.Generator, watcher: Watcher | None = None) -> Watch:
+    """She turns to the toy at ``toy_m``; Nico tracks her until her head settles. ``watcher`` is
+    shown every frame (``jattn video``)."""
     settings = config.evaluate
     onset = settings.closed_loop_onset_s
     # She decides at `onset`; with no arm to follow, her response starts from there.
@@ -46,6 +48,9 @@ def watch_her(robot: Robot, audience: Audience, subject: SubjectConfig, toy_m: n
     for frame, now in enumerate(times):
         audience.person.face(truth[frame])
         tracked[frame] = robot.track_head()
+        if watcher is not None:
+            watcher.frame(robot, frame, True, tracked[frame])
+        robot.scene.frame()
         if now < onset:
             continue
         if neutral is None:

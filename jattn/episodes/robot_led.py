@@ -13,6 +13,7 @@ Which toy she looks at follows from where Nico's arm really points
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -20,6 +21,7 @@ from jattn.config import CollectConfig, Config, SubjectConfig
 from jattn.core.timing import FRAME_S
 from jattn.episodes.audience import Audience, Table
 from jattn.learning.social_delay import estimate_delay
+from jattn.perception.locate import Sighting
 from jattn.perception.tracker_model import TrackerModel
 from jattn.robot.robot import Robot
 from jattn.world import subjects as behaviour
@@ -56,14 +58,28 @@ class Episode:
         return np.full(3, np.nan)
 
 
+class Watcher(Protocol):
+    """Someone watching an episode as it happens (``jattn video``): told of the toy's sighting
+    while Nico looks at it, then of every 10 Hz frame with the scene posed for it."""
+
+    def sighted(self, robot: Robot, toy: int, sighting: Sighting) -> None: ...
+
+    def frame(self, robot: Robot, frame: int, watching: bool, tracked: np.ndarray) -> None: ...
+
+
 def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectConfig, config: Config,
               rng: np.random.Generator, subject_index: int = 0, split: int = 0,
               statistical: tuple[TrackerModel, np.random.Generator] | None = None,
-              toy: int | None = None) -> Episode:
+              toy: int | None = None, watcher: Watcher | None = None, track: bool = True) -> Episode:
     """Point at ``toy`` (default: one drawn at random from ``rng``, the paper's protocol) for
     ``subject`` and watch her respond. ``statistical``: her head poses drawn from this tracker
     model, with its own generator (so that everything else -- the toy's sighting, the point,
-    her response -- is the rendered mode's), not tracked."""
+    her response -- is the rendered mode's), not tracked.
+
+    ``watcher`` is shown the episode (also the frames before Nico watches her, posed for it).
+    ``track=False`` skips the rendered tracking (its poses are NaN) and leaves the scene as its
+    last frame would: the next episode is the same as after a tracked one -- nothing drawn from
+    ``rng`` depends on what Nico saw -- which lets ``jattn video`` walk quickly to the one it films."""
     settings, caregiver = config.collect, config.caregiver
     if toy is None:
         toy = int(rng.integers(len(table.perceived_m)))
@@ -71,9 +87,12 @@ def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectCo
                    robot.arm.lower_rad, robot.arm.upper_rad)
     robot.pose_arm(rest)
     sighting = robot.locate_toy(toy, table.perceived_m[toy])
+    if watcher is not None:
+        watcher.sighted(robot, toy, sighting)
     toy_m = sighting.position if sighting.seen else table.perceived_m[toy]  # else: as surveyed
     robot.look_at(audience.face_m)
-    arm = robot.reach(toy_m, seeing=False, start_rad=rest)
+    # Planned here, shown below: the frames replay it beside her response.
+    arm = robot.reach(toy_m, seeing=False, start_rad=rest, paced=False)
     attended = behaviour.attended_toy(table.shoulder_m, robot.scene.true_hand_position(), table.true_m,
                                       caregiver.ambiguity_deg, rng)
     start_s = settings.look_at_toy_s + settings.before_point_s
@@ -84,11 +103,21 @@ def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectCo
     tracked = np.full_like(truth.directions, np.nan)
     watching = truth.times_s >= settings.look_at_toy_s  # before: Nico looks at the toy, not at her
     if statistical is None:
-        for frame in np.flatnonzero(watching):
-            now = truth.times_s[frame]
-            robot.pose_arm(arm_pose(arm.joint_angles, rest, now, start_s, retract_s, settings))
+        if watcher is not None:
+            frames = range(len(truth.times_s))  # the watcher sees her before Nico does, too
+        else:
+            frames = np.flatnonzero(watching) if track else []
+        for frame in frames:
+            robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[frame], start_s, retract_s, settings))
             audience.person.face(truth.directions[frame])
-            tracked[frame] = robot.track_head()
+            if watching[frame] and track:
+                tracked[frame] = robot.track_head()
+            if watcher is not None:
+                watcher.frame(robot, frame, bool(watching[frame]), tracked[frame])
+            robot.scene.frame()
+        if not track:  # the scene as the last frame leaves it
+            robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[-1], start_s, retract_s, settings))
+            audience.person.face(truth.directions[-1])
     else:
         tracker, noise = statistical
         tracked[watching] = tracker.observe(truth.directions[watching], noise)

@@ -18,13 +18,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from jattn.artifacts.rbfn import MIXED
-from jattn.config import Config
+from jattn.config import Config, SubjectConfig
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
-from jattn.episodes.audience import engage
+from jattn.episodes.audience import Audience, engage
 from jattn.episodes.caregiver_led import watch_her
+from jattn.episodes.robot_led import Watcher
 from jattn.learning.attention import nearest_toy
 from jattn.learning.rbfn import RBFNetworkRegressor
+from jattn.learning.reaching import ReachResult
 from jattn.robot.robot import Arm, Robot
 from jattn.world import subjects as behaviour
 from jattn.world.nico.model import INTERPUPILLARY_M
@@ -61,24 +63,32 @@ def run(config: Config, arrays: dict[str, np.ndarray], networks: dict[str, RBFNe
             subject = behaviour.subject_from_arrays(arrays, k)
             audience = engage(robot, person, arrays["subject_seat_m"][k])
             for _ in range(trials_per_subject):
-                robot.pose_arm(robot.rest_rad)
-                toy = int(rng.integers(len(toys_true)))
-                seen = watch_her(robot, audience, subject, toys_true[toy], config, rng)
-                if seen.pose is None:
-                    trials.append(Trial(k, toy, -1, -1, -1, np.nan, np.full(3, np.nan), seen.true_pose,
-                                        np.nan))
-                else:
-                    selected, selected_mixed = (
-                        int(nearest_toy(networks[key].predict(seen.pose[None]), toys_perceived)[0])
-                        for key in (name, MIXED))
-                    foveation = _foveate(robot, toys_perceived[selected], toys_true[selected])
-                    robot.reach(toys_perceived[selected], seeing=False)
-                    pointed = behaviour.observed_toy(shoulder, scene.true_hand_position(), toys_true)
-                    trials.append(Trial(k, toy, selected, selected_mixed, pointed, seen.settle_s, seen.pose,
-                                        seen.true_pose, foveation))
-                robot.look_at(audience.face_m)  # back to her face (found in its images again)
+                trials.append(trial(robot, audience, subject, k, (networks[name], networks[MIXED]),
+                                    toys_perceived, toys_true, shoulder, config, rng)[0])
                 progress(len(trials), total)
     return trials
+
+
+def trial(robot: Robot, audience: Audience, subject: SubjectConfig, k: int,
+          networks: tuple[RBFNetworkRegressor, RBFNetworkRegressor], toys_perceived: np.ndarray,
+          toys_true: np.ndarray, shoulder_m: np.ndarray, config: Config, rng: np.random.Generator,
+          watcher: Watcher | None = None) -> tuple[Trial, ReachResult | None]:
+    """One trial with subject ``k`` (``networks``: hers, then the mixed one); the trial and Nico's
+    point (None if her head never settled). ``watcher`` is shown Nico watching her."""
+    robot.pose_arm(robot.rest_rad)
+    toy = int(rng.integers(len(toys_true)))
+    seen = watch_her(robot, audience, subject, toys_true[toy], config, rng, watcher)
+    if seen.pose is None:
+        robot.look_at(audience.face_m)
+        return Trial(k, toy, -1, -1, -1, np.nan, np.full(3, np.nan), seen.true_pose, np.nan), None
+    selected, selected_mixed = (int(nearest_toy(network.predict(seen.pose[None]), toys_perceived)[0])
+                                for network in networks)
+    foveation = _foveate(robot, toys_perceived[selected], toys_true[selected])
+    point = robot.reach(toys_perceived[selected], seeing=False)
+    pointed = behaviour.observed_toy(shoulder_m, robot.scene.true_hand_position(), toys_true)
+    robot.look_at(audience.face_m)  # back to her face (found in its images again)
+    return Trial(k, toy, selected, selected_mixed, pointed, seen.settle_s, seen.pose, seen.true_pose,
+                 foveation), point
 
 
 def _foveate(robot: Robot, target_m: np.ndarray, true_m: np.ndarray) -> float:

@@ -27,9 +27,7 @@ def fig4(headpose: Artifact, path: Path, box_frames: int = 20) -> Path:
                                 squeeze=False)
     starts = arrays["frame_start"]
     for axis, name in zip(axes[:, 0], shown, strict=True):
-        mine = np.flatnonzero(arrays["subject"] == names.index(name))
-        delays = arrays["delay_true_s"][mine]
-        episode = int(mine[np.argmin(np.abs(delays - np.median(delays)))])
+        episode = typical_episode(arrays, names.index(name))
         frames = slice(starts[episode], starts[episode + 1])
         times = arrays["times_s"][frames] - arrays["start_s"][episode] + BEFORE_S
         speed = head_speed_deg_s(arrays["tracked_head_pose"][frames])
@@ -46,6 +44,14 @@ def fig4(headpose: Artifact, path: Path, box_frames: int = 20) -> Path:
     axes[-1, 0].set_xlabel(f"time (s), pointing starts at {BEFORE_S:.0f} s")
     figure.suptitle("Fig. 4: how subjects respond to Nico's point", fontsize=10)
     return save(figure, path)
+
+
+def typical_episode(arrays: dict[str, np.ndarray], subject: int) -> int:
+    """Subject ``subject``'s typical episode: the one whose true delay is nearest her median (the
+    one Fig. 4 shows, and ``jattn video`` films by default)."""
+    mine = np.flatnonzero(arrays["subject"] == subject)
+    delays = arrays["delay_true_s"][mine]
+    return int(mine[np.argmin(np.abs(delays - np.median(delays)))])
 
 
 def fig5(headpose: Artifact, path: Path, paper_mean_s: float = 2.08, paper_sd_s: float = 0.67) -> Path:

@@ -118,6 +118,7 @@ def babble(robot: Robot, settings: BabbleConfig, rng: np.random.Generator,
             record.attempts.append(attempt)
             record.from_rim.append(sighting.partial)
             record.found_by_look.append(look)
+            robot.scene.frame()  # a kept pose: one frame (``--gui`` shows it)
             break
         else:
             raise InputError(

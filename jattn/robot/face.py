@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from jattn.perception.camera import PinholeCamera
-from jattn.perception.headpose import WINDOW_PX, estimate_head_pose, find_headset
+from jattn.perception.headpose import WINDOW_PX, HeadPose, estimate_head_pose, find_headset
 from jattn.perception.stereo import triangulate
 
 if TYPE_CHECKING:
@@ -32,13 +32,23 @@ class _Window:
     distance_m: float  # to the headset
 
 
+@dataclass(frozen=True)
+class Look:
+    """What one eye's tracker saw in the last frame (for showing it: ``jattn video``)."""
+
+    corner_uv: tuple[int, int]  # the window's top-left pixel in the whole image
+    pose: HeadPose
+
+
 class FaceTracker:
-    """The face tracker of one ``Robot``; ``searches`` counts whole-image searches."""
+    """The face tracker of one ``Robot``; ``searches`` counts whole-image searches, ``looks``
+    holds the last frame's window and fit per eye that tracked."""
 
     def __init__(self, robot: Robot):
         self.robot = robot
         self.windows: dict[str, _Window] = {}
         self.searches = 0
+        self.looks: dict[str, Look] = {}
 
     def lose(self) -> None:
         """Nico looked away: its windows no longer show her."""
@@ -64,6 +74,7 @@ class FaceTracker:
     def track(self) -> np.ndarray:
         """This frame's face direction (robot frame): the mean of the eyes that found it, one eye's
         if the other lost it, NaN if both did (then the next call searches the whole images)."""
+        self.looks = {}
         if not self.windows and self.find() is None:
             return np.full(3, np.nan)
         scene, found = self.robot.scene, []
@@ -78,6 +89,7 @@ class FaceTracker:
             view = scene.window_view(side, corner, (WINDOW_PX, WINDOW_PX))
             pose = estimate_head_pose(scene.render_view(view), PinholeCamera.of_view(view),
                                       window.distance_m)
+            self.looks[side] = Look(corner, pose)
             if pose.found:
                 found.append(pose.direction)
                 uv, _ = camera.project(pose.headset_m)

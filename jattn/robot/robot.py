@@ -131,19 +131,24 @@ class Robot:
         """Put the arm there (clipped to the joint limits); returns the angles set."""
         return self.scene.set_arm(joint_angles_rad)
 
-    def reach(self, target_m: np.ndarray, seeing: bool, start_rad: np.ndarray | None = None) -> ReachResult:
+    def reach(self, target_m: np.ndarray, seeing: bool, start_rad: np.ndarray | None = None,
+              paced: bool = True) -> ReachResult:
         """Reach for (beyond reach: point at) ``target_m`` with the learned arm, from rest unless
-        ``start_rad``; ``seeing``: the hand estimate is the eyes' whenever they see it."""
+        ``start_rad``; ``seeing``: the hand estimate is the eyes' whenever they see it.
+        ``paced``: each controller step is a frame of the scene's time (``Scene.frame``); not
+        when the caller replays the trajectory frame by frame itself."""
         if self.arm is None:
             raise ValueError("this Robot has no learned arm to reach with")
         start = self.rest_rad if start_rad is None else start_rad
         return reach(self.arm.model, target_m, start, self.arm.lower_rad, self.arm.upper_rad,
-                     self._mover(seeing), self.config.point.controller)
+                     self._mover(seeing, paced), self.config.point.controller)
 
-    def _mover(self, seeing: bool) -> Callable[[np.ndarray], np.ndarray | None]:
+    def _mover(self, seeing: bool, paced: bool) -> Callable[[np.ndarray], np.ndarray | None]:
         """The controller's ``move``: pose the arm, and return the hand if watched and seen."""
         def move(theta: np.ndarray) -> np.ndarray | None:
             self.scene.set_arm(theta)
+            if paced:
+                self.scene.frame()  # a controller step is one 10 Hz frame
             return self.see_hand().position if seeing else None
         return move
 

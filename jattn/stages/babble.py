@@ -16,8 +16,9 @@ from jattn.world.scene import Scene
 SCHEMA = "jattn.babble/1"
 
 
-def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
-    """Babble ``config.babble.samples`` times.
+def run(config: Config, gui: bool = False, progress: Progress = no_progress
+        ) -> tuple[dict[str, np.ndarray], dict]:
+    """Babble ``config.babble.samples`` times (``gui``: in PyBullet's window, in real time).
 
     Returns:
         arrays: ``joint_angles`` (N, 6) rad; ``hand_position`` (N, 3) m, robot frame, as
@@ -27,7 +28,7 @@ def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.
     """
     settings = config.babble
     start = time.perf_counter()
-    with Scene(config.world) as scene:
+    with Scene(config.world, gui=gui) as scene:
         record = babble(Robot(scene, config), settings, generator(config.run.seed, "babble"), progress)
     elapsed = time.perf_counter() - start
     perceived_m, truth_m = np.array(record.hand_seen_m), np.array(record.hand_true_m)

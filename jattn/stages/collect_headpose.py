@@ -29,89 +29,29 @@ import time
 import numpy as np
 
 from jattn.artifacts import Artifact
-from jattn.config import CollectConfig, Config, SubjectConfig
-from jattn.core.errors import InputError
+from jattn.config import CollectConfig, Config
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
-from jattn.core.seeding import generator
-from jattn.core.shares import even_shares
 from jattn.core.timing import FRAME_S
-from jattn.episodes.audience import Table, engage
-from jattn.episodes.calibration import calibrate
-from jattn.episodes.robot_led import Episode, point_for
-from jattn.learning.toy_choice import collect
-from jattn.robot.robot import Arm, Robot
+from jattn.episodes.audience import Table
+from jattn.episodes.robot_led import Episode
+from jattn.episodes.session import visit
 from jattn.world import subjects as behaviour
-from jattn.world.scene import Scene
 
 SCHEMA = "jattn.headpose/3"  # 3: latencies, not delays, per subject; per-episode toy records and head turns
 
 
-def subjects_for(config: Config, only: list[str] | None, rng: np.random.Generator
-                 ) -> dict[str, SubjectConfig]:
-    """The configured subjects (or the named ones), plus ``collect.extra_subjects`` generated."""
-    named = dict(config.caregiver.subjects)
-    if only:
-        unknown = [name for name in only if name not in named]
-        if unknown:
-            raise InputError(f"--subjects: unknown subject {unknown[0]!r} "
-                             f"(caregiver.subjects has {', '.join(named)})")
-        named = {name: named[name] for name in only}
-    named.update(behaviour.generate_subjects(config.caregiver, config.collect.extra_subjects, rng))
-    if not named:
-        raise InputError("caregiver.subjects is empty and collect.extra_subjects is 0: no one to point for")
-    return named
-
-
-def run(config: Config, reach_model: Artifact, only: list[str] | None = None,
+def run(config: Config, reach_model: Artifact, only: list[str] | None = None, gui: bool = False,
         progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
-    settings = config.collect
-    rng = generator(config.run.seed, "collect-headpose")
-    people = subjects_for(config, only, rng)
-    mixed_each = even_shares(settings.mixed_test_samples, len(people))
-    total = settings.samples_per_subject * len(people) + settings.mixed_test_samples
-    episodes: list[Episode] = []
-    seats, eyes, calibration = [], [], []
-    choices: dict[str, dict] = {}
     began = time.perf_counter()
-    with Scene(config.world) as scene:
-        robot = Robot(scene, config, Arm.from_arrays(reach_model.arrays))
-        robot.pose_arm(np.zeros(6))
-        toys_perceived = robot.perceive_toys()
-        toys_true = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
-        table = Table(toys_perceived, toys_true, scene.true_link_position(f"{config.world.arm}_shoulder_link"))
-        person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
-        # Statistical mode: the tracker's noise from a generator of its own, so that every
-        # draw of the world (toys, responses) is the rendered mode's on the same seed.
-        noise = generator(config.run.seed, "collect-headpose/tracker")
-        for index, subject in enumerate(people.values()):
-            audience = engage(robot, person, behaviour.seat(config.caregiver, subject))
-            seats.append(audience.head_m)
-            eyes.append(audience.eyes_m)
-            statistical = None
-            if settings.perception == "statistical":
-                tracker, truth, tracked = calibrate(robot, audience, table, settings.calibration_frames,
-                                                    settings.calibration_neighbours, noise)
-                statistical = (tracker, noise)
-                calibration.append((index, truth, tracked, tracker))
-            if settings.toy_choice == "uniform" and settings.stop == "fixed":  # the paper's protocol
-                own = []
-                for _ in range(settings.samples_per_subject):
-                    own.append(point_for(robot, audience, table, subject, config, rng, index, 0, statistical))
-                    progress(len(episodes) + len(own), total)
-            else:
-                own, record = _choose_and_point(robot, audience, table, subject, config, rng, index,
-                                                statistical, np.array(toys_perceived))
-                choices[list(people)[index]] = record
-            episodes += own
-            for _ in range(mixed_each[index]):  # the mixed test set: toys at random, whatever the policy
-                episodes.append(point_for(robot, audience, table, subject, config, rng, index, 1, statistical))
-            progress(len(episodes), total)
-        searches = robot.face.searches
-    arrays, metrics = _summarise(episodes, list(people), config, table, time.perf_counter() - began)
-    metrics["face_searches"] = searches
-    if choices:
-        metrics["toy_choice"] = {"policy": settings.toy_choice, "stop": settings.stop, "subjects": choices}
+    session = visit(config, reach_model.arrays, only, progress, gui=gui)
+    people, calibration = list(session.people), session.calibration
+    arrays, metrics = _summarise(session.episodes, people, config, session.table,
+                                 time.perf_counter() - began)
+    metrics["face_searches"] = session.face_searches
+    if session.choices:
+        metrics["toy_choice"] = {"policy": config.collect.toy_choice, "stop": config.collect.stop,
+                                 "subjects": session.choices}
     if calibration:
         arrays.update(_calibration_arrays(calibration))
         metrics["tracker_model_jitter_deg"] = {name: float(np.degrees(c[3].jitter))
@@ -119,32 +59,10 @@ def run(config: Config, reach_model: Artifact, only: list[str] | None = None,
         metrics["tracker_model_loss_rate"] = {name: c[3].loss_rate
                                               for name, c in zip(people, calibration, strict=True)}
     # What the data were drawn from, for scoring and the Bayes bound only (never for learning).
-    arrays.update(behaviour.subjects_to_arrays(people))
-    arrays.update({"subject_seat_m": np.array(seats), "subject_nico_eyes_m": np.array(eyes),
-                   "toy_true_m": table.true_m, "toy_perceived_m": np.array(toys_perceived)})
+    arrays.update(behaviour.subjects_to_arrays(session.people))
+    arrays.update({"subject_seat_m": np.array(session.seats_m), "subject_nico_eyes_m": np.array(session.eyes_m),
+                   "toy_true_m": session.table.true_m, "toy_perceived_m": session.toys_perceived_m})
     return arrays, metrics
-
-
-def _choose_and_point(robot: Robot, audience, table: Table, subject: SubjectConfig, config: Config,
-                      rng: np.random.Generator, index: int, statistical, toys_m: np.ndarray
-                      ) -> tuple[list[Episode], dict]:
-    """Her own set with ``collect.toy_choice`` and ``collect.stop``: each toy chosen from Nico's
-    samples so far (its tracked pose ``extraction_delay_s`` after the arm stops, the recorded
-    position, the toy it pointed at), until the stopping rule says enough."""
-    settings = config.collect
-    own: list[Episode] = []
-
-    def point(toy: int) -> tuple[np.ndarray, np.ndarray]:
-        episode = point_for(robot, audience, table, subject, config, rng, index, 0, statistical, toy=toy)
-        own.append(episode)
-        return episode.pose_at(episode.complete_s + settings.extraction_delay_s), episode.toy_position_m
-
-    chosen = collect(point, settings.toy_choice, settings.stop, settings.samples_per_subject,
-                     settings.choice, toys_m,
-                     generator(config.run.seed, f"collect-headpose/toy-choice/{index}"))
-    think_ms = 1000 * np.array(chosen.think_s or [0.0])
-    return own, {"samples": len(own), "reason": chosen.stop_reason, "estimated_accuracy": chosen.stop_estimate,
-                 "think_ms_median": float(np.median(think_ms)), "think_ms_max": float(think_ms.max())}
 
 
 def _summarise(episodes: list[Episode], names: list[str], config: Config, table: Table,

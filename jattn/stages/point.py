@@ -52,9 +52,10 @@ class _Record:
 
 
 def run(config: Config, reach_model: Artifact, progress: Progress = no_progress,
-        extra_targets: list[tuple[float, float, float]] | None = None,
+        extra_targets: list[tuple[float, float, float]] | None = None, gui: bool = False,
         ) -> tuple[dict[str, np.ndarray], dict]:
-    """Reach and point; returns the trajectories, per-target results and metrics.
+    """Reach and point (``gui``: in PyBullet's window, in real time); returns the trajectories,
+    per-target results and metrics.
 
     ``extra_targets`` (robot frame, m) are attempted too and reported apart (kind 3).
     """
@@ -65,7 +66,7 @@ def run(config: Config, reach_model: Artifact, progress: Progress = no_progress,
                  + len(extra_targets))
     records: list[_Record] = []
     peer_error_mm, peer_s = [], []
-    with Scene(config.world) as scene:
+    with Scene(config.world, gui=gui) as scene:
         robot = Robot(scene, config, arm)
         shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
         robot.pose_arm(np.zeros(6))  # arm hanging at rest, out of the way, while Nico looks

@@ -1,4 +1,4 @@
-"""PyBullet without its banner (it writes its build time to stderr on import)."""
+"""PyBullet without its banner (it writes its build time to stderr on import), headless or in a window."""
 
 from __future__ import annotations
 
@@ -8,18 +8,34 @@ import os
 import sys
 from types import ModuleType
 
+from jattn.core.errors import InputError
 
-def connect_direct() -> tuple[ModuleType, int]:
-    """Import pybullet and open a DIRECT client; returns ``(pybullet, client_id)``.
+
+def connect(gui: bool = False) -> tuple[ModuleType, int]:
+    """Import pybullet and open a DIRECT client (or, with ``gui``, its GUI window); returns
+    ``(pybullet, client_id)``.
 
     The banner would land in the middle of our own one-line error messages and
     progress output, so both standard streams point at /dev/null meanwhile.
     """
+    if gui:
+        require_display()
     with _silenced():
         import pybullet
 
-        client = pybullet.connect(pybullet.DIRECT)
+        client = pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT)
+    if client < 0:  # pragma: no cover - a display that refuses an OpenGL window
+        raise InputError("--gui: PyBullet could not open its window on this display "
+                         f"(DISPLAY={os.environ.get('DISPLAY')!r}); run without --gui")
     return pybullet, client
+
+
+def require_display() -> None:
+    """PyBullet's GUI is an X11 window: refuse (one line, exit 2) where there is no display,
+    rather than let it abort the process or run headless by surprise."""
+    if not os.environ.get("DISPLAY"):
+        raise InputError("--gui: no display to open PyBullet's window on (DISPLAY is not set); run "
+                         "without --gui, or on a desktop, or under a virtual display (xvfb-run jattn ...)")
 
 
 @contextlib.contextmanager

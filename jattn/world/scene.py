@@ -1,7 +1,8 @@
 """The PyBullet scene: Nico at a table with six toys, posed kinematically, seen by its eyes.
 
-One ``Scene`` owns one PyBullet client (DIRECT mode: no display, no GPU) for
-the length of a ``with`` block. Positions it returns are in the robot frame
+One ``Scene`` owns one PyBullet client (DIRECT mode: no display, no GPU; or, with
+``gui``, PyBullet's window, paced to real time by ``frame``) for the length of a
+``with`` block. Positions it returns are in the robot frame
 (m); images are what Nico's peripheral cameras see. Ground-truth accessors are
 named ``true_*``: they exist for scoring, never for learning.
 """
@@ -9,13 +10,15 @@ named ``true_*``: they exist for scoring, never for learning.
 from __future__ import annotations
 
 import tempfile
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from jattn.config import WorldConfig
-from jattn.world.bullet import connect_direct
+from jattn.core.timing import FRAME_S
+from jattn.world.bullet import connect
 from jattn.world.caregiver import CaregiverBody
 from jattn.world.frames import robot_to_world, world_to_robot
 from jattn.world.nico import model as nico
@@ -26,6 +29,9 @@ TABLE_THICKNESS_M = 0.03
 # hue is the same over its whole surface and colour segmentation stays simple.
 LIGHT_DIRECTION_WORLD = (0.4, 0.3, 1.0)
 LIGHT = {"lightAmbientCoeff": 0.55, "lightDiffuseCoeff": 0.45, "lightSpecularCoeff": 0.0}
+# The GUI's camera: from Nico's right, a little above, following the hand (and the caregiver).
+GUI_CAMERA = {"cameraYaw": 60.0, "cameraPitch": -25.0}
+GUI_DISTANCE_M = {"arm": 0.9, "with caregiver": 1.5}
 
 
 @dataclass(frozen=True)
@@ -40,20 +46,25 @@ class EyeView:
 
 
 class Scene:
-    """Nico, the table and the toys in one PyBullet DIRECT client.
+    """Nico, the table and the toys in one PyBullet client.
 
     Args:
         world: the ``world`` config section.
+        gui: show the scene in PyBullet's window (``--gui``), each ``frame`` in real time.
     """
 
-    def __init__(self, world: WorldConfig):
-        self.config = world
+    def __init__(self, world: WorldConfig, gui: bool = False):
+        self.config, self.gui = world, gui
         self._p = None
         self._client: int | None = None
+        self.caregiver: CaregiverBody | None = None
+        self._next_frame_s = 0.0
 
     def __enter__(self) -> Scene:
-        self._p, self._client = connect_direct()
+        self._p, self._client = connect(self.gui)
         p = self._p
+        if self.gui:
+            p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=self._client)
         marker_rgba = {"right": (*self.config.hand_marker.right_rgb, 1.0),
                        "left": (*self.config.hand_marker.left_rgb, 1.0)}
         urdf = nico.urdf_text(self.config.hand_marker.radius_m, marker_rgba)
@@ -115,6 +126,25 @@ class Scene:
         """Put a toy's centre at a robot-frame position (m)."""
         self._p.resetBasePositionAndOrientation(self.toys[name], robot_to_world(position_m).tolist(),
                                                 (0, 0, 0, 1), physicsClientId=self._client)
+
+    def frame(self) -> None:
+        """One 10 Hz frame of simulated time has passed. In the GUI: wait for the wall clock to
+        catch up, and turn the window's camera to the hand (and the caregiver, when seated);
+        headless, nothing -- the simulation runs as fast as it can."""
+        if not self.gui:
+            return
+        hand = self.true_hand_position()
+        if self.caregiver is None:
+            target, distance = hand, GUI_DISTANCE_M["arm"]
+        else:
+            target, distance = (hand + self.caregiver.head_centre_m) / 2, GUI_DISTANCE_M["with caregiver"]
+        self._p.resetDebugVisualizerCamera(cameraDistance=distance,
+                                           cameraTargetPosition=robot_to_world(target).tolist(),
+                                           physicsClientId=self._client, **GUI_CAMERA)
+        now = time.monotonic()
+        if self._next_frame_s > now:
+            time.sleep(self._next_frame_s - now)
+        self._next_frame_s = max(now, self._next_frame_s) + FRAME_S
 
     # --- seeing ----------------------------------------------------------------------------
 

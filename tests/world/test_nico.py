@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from jattn.world.bullet import connect_direct
+from jattn.world.bullet import connect
 from jattn.world.nico import model as nico
 from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
@@ -16,7 +16,7 @@ def scene(ci_config):
 def test_urdf_has_the_papers_degrees_of_freedom(tmp_path):
     path = tmp_path / "nico.urdf"
     path.write_text(nico.urdf_text())
-    p, client = connect_direct()
+    p, client = connect()
     try:
         robot = p.loadURDF(str(path), useFixedBase=True, physicsClientId=client)
         joints = {}

@@ -1,0 +1,132 @@
+"""Collect-headpose's session: every caregiver in turn, her own set of points and her share of the
+mixed test set, in the one order the ``headpose`` artifact records them.
+
+``visit`` is that loop, written once: ``collect-headpose`` keeps what it returns, and
+``jattn video`` walks the same loop again to film some of its episodes -- which is why
+how an episode is run is a parameter (``point``, default ``robot_led.point_for``): the
+video's passes the same arguments on, asking for the episodes it films to be watched.
+The order of draws from the run's generators is the artifact's, so the same config,
+seed and reach model give the same episodes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from jattn.config import Config, SubjectConfig
+from jattn.core.errors import InputError
+from jattn.core.progress import Progress, no_progress
+from jattn.core.seeding import generator
+from jattn.core.shares import even_shares
+from jattn.episodes.audience import Table, engage
+from jattn.episodes.calibration import calibrate
+from jattn.episodes.robot_led import Episode, point_for
+from jattn.learning.toy_choice import collect
+from jattn.perception.tracker_model import TrackerModel
+from jattn.robot.robot import Arm, Robot
+from jattn.world import subjects as behaviour
+from jattn.world.scene import Scene
+
+PointFor = Callable[..., Episode]  # robot_led.point_for's signature
+
+
+@dataclass
+class Session:
+    """What a session gave: the episodes in order and what was fixed per caregiver."""
+
+    people: dict[str, SubjectConfig]
+    table: Table
+    toys_perceived_m: np.ndarray
+    episodes: list[Episode] = field(default_factory=list)
+    seats_m: list[np.ndarray] = field(default_factory=list)
+    eyes_m: list[np.ndarray] = field(default_factory=list)
+    # statistical perception: (subject index, true directions, tracked, the fitted model)
+    calibration: list[tuple[int, np.ndarray, np.ndarray, TrackerModel]] = field(default_factory=list)
+    choices: dict[str, dict] = field(default_factory=dict)  # collect.toy_choice's record per caregiver
+    face_searches: int = 0
+
+
+def subjects_for(config: Config, only: list[str] | None, rng: np.random.Generator
+                 ) -> dict[str, SubjectConfig]:
+    """The configured subjects (or the named ones), plus ``collect.extra_subjects`` generated."""
+    named = dict(config.caregiver.subjects)
+    if only:
+        unknown = [name for name in only if name not in named]
+        if unknown:
+            raise InputError(f"--subjects: unknown subject {unknown[0]!r} "
+                             f"(caregiver.subjects has {', '.join(named)})")
+        named = {name: named[name] for name in only}
+    named.update(behaviour.generate_subjects(config.caregiver, config.collect.extra_subjects, rng))
+    if not named:
+        raise InputError("caregiver.subjects is empty and collect.extra_subjects is 0: no one to point for")
+    return named
+
+
+def visit(config: Config, reach_model_arrays: dict[str, np.ndarray], only: list[str] | None = None,
+          progress: Progress = no_progress, point: PointFor = point_for, gui: bool = False) -> Session:
+    """Point for every caregiver (``only``: the named ones) as ``config.collect`` says."""
+    settings = config.collect
+    rng = generator(config.run.seed, "collect-headpose")
+    people = subjects_for(config, only, rng)
+    mixed_each = even_shares(settings.mixed_test_samples, len(people))
+    total = settings.samples_per_subject * len(people) + settings.mixed_test_samples
+    with Scene(config.world, gui=gui) as scene:
+        robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
+        robot.pose_arm(np.zeros(6))
+        toys_perceived = robot.perceive_toys()
+        toys_true = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
+        table = Table(toys_perceived, toys_true, scene.true_link_position(f"{config.world.arm}_shoulder_link"))
+        session = Session(people, table, np.array(toys_perceived))
+        person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
+        # Statistical mode: the tracker's noise from a generator of its own, so that every
+        # draw of the world (toys, responses) is the rendered mode's on the same seed.
+        noise = generator(config.run.seed, "collect-headpose/tracker")
+        episodes = session.episodes
+        for index, (name, subject) in enumerate(people.items()):
+            audience = engage(robot, person, behaviour.seat(config.caregiver, subject))
+            session.seats_m.append(audience.head_m)
+            session.eyes_m.append(audience.eyes_m)
+            statistical = None
+            if settings.perception == "statistical":
+                tracker, truth, tracked = calibrate(robot, audience, table, settings.calibration_frames,
+                                                    settings.calibration_neighbours, noise)
+                statistical = (tracker, noise)
+                session.calibration.append((index, truth, tracked, tracker))
+            if settings.toy_choice == "uniform" and settings.stop == "fixed":  # the paper's protocol
+                for _ in range(settings.samples_per_subject):
+                    episodes.append(point(robot, audience, table, subject, config, rng, index, 0, statistical))
+                    progress(len(episodes), total)
+            else:
+                own, session.choices[name] = _choose_and_point(
+                    robot, audience, table, subject, config, rng, index, statistical, point)
+                episodes += own
+            for _ in range(mixed_each[index]):  # the mixed test set: toys at random, whatever the policy
+                episodes.append(point(robot, audience, table, subject, config, rng, index, 1, statistical))
+            progress(len(episodes), total)
+        session.face_searches = robot.face.searches
+    return session
+
+
+def _choose_and_point(robot: Robot, audience, table: Table, subject: SubjectConfig, config: Config,
+                      rng: np.random.Generator, index: int, statistical, point: PointFor
+                      ) -> tuple[list[Episode], dict]:
+    """Her own set with ``collect.toy_choice`` and ``collect.stop``: each toy chosen from Nico's
+    samples so far (its tracked pose ``extraction_delay_s`` after the arm stops, the recorded
+    position, the toy it pointed at), until the stopping rule says enough."""
+    settings = config.collect
+    own: list[Episode] = []
+
+    def point_at(toy: int) -> tuple[np.ndarray, np.ndarray]:
+        episode = point(robot, audience, table, subject, config, rng, index, 0, statistical, toy=toy)
+        own.append(episode)
+        return episode.pose_at(episode.complete_s + settings.extraction_delay_s), episode.toy_position_m
+
+    chosen = collect(point_at, settings.toy_choice, settings.stop, settings.samples_per_subject,
+                     settings.choice, np.array(table.perceived_m),
+                     generator(config.run.seed, f"collect-headpose/toy-choice/{index}"))
+    think_ms = 1000 * np.array(chosen.think_s or [0.0])
+    return own, {"samples": len(own), "reason": chosen.stop_reason, "estimated_accuracy": chosen.stop_estimate,
+                 "think_ms_median": float(np.median(think_ms)), "think_ms_max": float(think_ms.max())}
