@@ -103,11 +103,9 @@ def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectCo
     tracked = np.full_like(truth.directions, np.nan)
     watching = truth.times_s >= settings.look_at_toy_s  # before: Nico looks at the toy, not at her
     if statistical is None:
-        if watcher is not None:
-            frames = range(len(truth.times_s))  # the watcher sees her before Nico does, too
-        else:
-            frames = np.flatnonzero(watching) if track else []
-        for frame in frames:
+        # A watcher sees her before Nico does, too; without tracking, no frame needs posing.
+        shown = np.flatnonzero(watching) if track else np.array([], dtype=int)
+        for frame in range(len(truth.times_s)) if watcher is not None else shown:
             robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[frame], start_s, retract_s, settings))
             audience.person.face(truth.directions[frame])
             if watching[frame] and track:

@@ -25,6 +25,7 @@ toy and her response are drawn from a generator of the video's own
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -217,6 +218,10 @@ def film(config: Config, run_dir: Path, headpose: Artifact, reach_model: Artifac
         raise InputError(f"{run_dir / 'headpose.npz'} was collected with collect.perception="
                          f"{settings.perception}: its head poses were drawn from a model, not seen in "
                          "images; film a run collected with rendered perception")
+    if settings.toy_choice != "uniform" or settings.stop != "fixed":
+        raise InputError("collect.toy_choice/collect.stop: a run whose toys Nico chose from its own samples "
+                         "can only be replayed by tracking every episode before; film a run of the paper's "
+                         "protocol (uniform, fixed)")
     if out is not None and len(episodes) != 1:
         raise InputError("--out names one file: choose one episode (--episode, or --subject/--toy)")
     names = [str(name) for name in arrays["subject_names"]]
@@ -273,14 +278,8 @@ def _replay(config: Config, reach_model: Artifact, arrays: dict[str, np.ndarray]
             raise _Filmed
         return episode
 
-    if config.collect.toy_choice != "uniform" or config.collect.stop != "fixed":
-        raise InputError("collect.toy_choice/collect.stop: a run whose toys Nico chose from its own samples "
-                         "can only be replayed by tracking every episode before; film a run of the paper's "
-                         "protocol (uniform, fixed)")
-    try:
+    with contextlib.suppress(_Filmed):  # the session ends at the last filmed episode
         visit(config, reach_model.arrays, only or None, point=point, gui=gui)
-    except _Filmed:
-        pass
     return recorded
 
 
