@@ -24,10 +24,20 @@ def connect(gui: bool = False) -> tuple[ModuleType, int]:
         import pybullet
 
         client = pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT)
+        if gui and client >= 0:  # the window without its side panels; waits for the window's
+            # thread to be up, so that its greeting on stdout is silenced too
+            pybullet.configureDebugVisualizer(pybullet.COV_ENABLE_GUI, 0, physicsClientId=client)
+            pybullet.getDebugVisualizerCamera(physicsClientId=client)
     if client < 0:  # pragma: no cover - a display that refuses an OpenGL window
         raise InputError("--gui: PyBullet could not open its window on this display "
                          f"(DISPLAY={os.environ.get('DISPLAY')!r}); run without --gui")
     return pybullet, client
+
+
+def disconnect(pybullet: ModuleType, client: int) -> None:
+    """Close the client (the GUI's threads report their ending on stdout: silenced too)."""
+    with _silenced():
+        pybullet.disconnect(physicsClientId=client)
 
 
 def require_display() -> None:

@@ -18,7 +18,7 @@ import numpy as np
 
 from jattn.config import WorldConfig
 from jattn.core.timing import FRAME_S
-from jattn.world.bullet import connect
+from jattn.world.bullet import connect, disconnect
 from jattn.world.caregiver import CaregiverBody
 from jattn.world.frames import robot_to_world, world_to_robot
 from jattn.world.nico import model as nico
@@ -63,8 +63,6 @@ class Scene:
     def __enter__(self) -> Scene:
         self._p, self._client = connect(self.gui)
         p = self._p
-        if self.gui:
-            p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=self._client)
         marker_rgba = {"right": (*self.config.hand_marker.right_rgb, 1.0),
                        "left": (*self.config.hand_marker.left_rgb, 1.0)}
         urdf = nico.urdf_text(self.config.hand_marker.radius_m, marker_rgba)
@@ -91,7 +89,7 @@ class Scene:
 
     def __exit__(self, *exc: object) -> None:
         if self._client is not None:
-            self._p.disconnect(physicsClientId=self._client)
+            disconnect(self._p, self._client)
             self._client = None
 
     # --- posing ---------------------------------------------------------------------------
