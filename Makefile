@@ -21,7 +21,7 @@ include stages.mk
 STAMPS := $(foreach name,$(SECTION_NAMES),$(RUNDIR)/.config/$(name).yaml)
 section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 
-.PHONY: all test figures fig8 tune-learners active lint bench bench-seeds bench-sweep seeds sensitivity registry clean venv FORCE
+.PHONY: all test figures fig8 tune-learners active video lint bench bench-seeds bench-sweep seeds sensitivity registry clean venv FORCE
 
 all: $(STAGE_TARGETS) $(RUNDIR)/report.md
 
@@ -41,6 +41,12 @@ active: $(INSTALLED) $(TARGET_train_reach) $(call section,run world point caregi
 # 2 cores): its winners (learners_tuning.yaml, best_*) go into learners.* of the config by hand.
 tune-learners: $(INSTALLED) $(TARGET_train_reach) $(call section,run world point caregiver collect rbfn babble learners tuning)
 	$(JATTN) tune-learners $(COMMON) --jobs $(JOBS)
+
+# Films of the run (runs/<run>/videos/*.mp4, about 1 min at default size): one robot-led
+# episode per caregiver style -- the one Fig. 4 shows -- each followed by a closed-loop trial
+# with the same caregiver. Not in `make all`.
+video: $(TARGET_collect_headpose) $(TARGET_train_rbfn)
+	$(JATTN) video $(COMMON) --closed-loop
 
 venv: $(INSTALLED)
 

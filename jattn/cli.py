@@ -260,6 +260,8 @@ def video(
     closed_loop: Annotated[bool, typer.Option("--closed-loop", help="Then one caregiver-led trial with the "
                                               "same caregiver (needs rbfn.npz).")] = False,
     gif: Annotated[bool, typer.Option("--gif", help="Also a half-size GIF beside each MP4.")] = False,
+    still: Annotated[float | None, typer.Option("--still", min=0.0, help="Also the frame this many s into "
+                                                "the film as a PNG beside each MP4.")] = None,
     gui: Annotated[bool, typer.Option("--gui", help="Show it in PyBullet's window too, in real time "
                                       "(needs a display).")] = False,
     config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
@@ -287,7 +289,7 @@ def video(
         rbfn = load_artifact(run_dir, "rbfn", stage("train-rbfn").load().SCHEMA, cfg.section("run", "rbfn"),
                              rerun="jattn train-rbfn")
     chosen = films.episodes_to_film(headpose.arrays, list(cfg.world.toys), episode, subject, toy)
-    for path in films.film(cfg, run_dir, headpose, reach_model, rbfn, chosen, out, gif, gui,
+    for path in films.film(cfg, run_dir, headpose, reach_model, rbfn, chosen, out, gif, gui, still,
                            progress_bar("video", quiet), lambda text: _say(quiet, text)):
         _say(quiet, f"wrote {path}")
 

@@ -46,6 +46,7 @@ from jattn.episodes.robot_led import Episode, point_for
 from jattn.episodes.session import visit
 from jattn.evaluation.closed_loop import trial
 from jattn.figures import video_frames as draw
+from jattn.figures.images import write_png
 from jattn.figures.social_delay import typical_episode
 from jattn.learning.attention import networks_from_arrays
 from jattn.perception.blobs import hue_of, to_hsv
@@ -87,9 +88,11 @@ class Camera:
     def sighted(self, robot: Robot, toy: int, sighting: Sighting) -> None:
         images = [robot.scene.render_view(robot.scene.eye_view(side)) for side in EYES]
         for image, camera in zip(images, robot.cameras(), strict=True):
-            draw.draw_toys(image, camera, self.toys_m, self.names, toy, "recorded here" if sighting.seen
-                           else "not seen: as surveyed")
-            draw.draw_ball(image, camera, sighting.position, "located", draw.RED)
+            if sighting.seen:  # where stereo vision located it now: the position Nico records
+                draw.draw_toys(image, camera, self.toys_m, self.names, None, "")
+                draw.draw_ball(image, camera, sighting.position, "located: recorded", draw.RED)
+            else:
+                draw.draw_toys(image, camera, self.toys_m, self.names, toy, "not seen: as surveyed")
         self.toy_look = (draw.label_panel(images[0], "Nico's left eye: locating the toy"),
                          draw.label_panel(images[1], "right eye"))
 
@@ -127,10 +130,13 @@ class Camera:
 
 
 class Film:
-    """One MP4 being written (to a hidden partial file, renamed when closed), and its GIF."""
+    """One MP4 being written (to a hidden partial file, renamed when closed), its GIF, and a still
+    PNG of the frame at ``still_s`` into the episode."""
 
-    def __init__(self, path: Path, gif: bool):
+    def __init__(self, path: Path, gif: bool, still_s: float | None = None):
         self.path, self.gif = path, gif
+        self.still = None if still_s is None else int(round(still_s / FRAME_S))
+        self.still_image: np.ndarray | None = None
         self.partial = path.with_name(f".{path.stem}.partial{path.suffix}")
         self.gif_frames: list[np.ndarray] = []
         self.frames = 0
@@ -146,6 +152,8 @@ class Film:
                 raise InputError(f"{self.path}: OpenCV cannot write MP4 here (its FFmpeg back end is "
                                  "missing); install opencv-python-headless from PyPI")
         self._writer.write(cv2.cvtColor(frame_rgb, cv2.COLOR_RGB2BGR))
+        if self.frames == self.still:
+            self.still_image = frame_rgb
         self.frames += 1
         if self.gif:
             small = cv2.resize(frame_rgb, None, fx=GIF_SCALE, fy=GIF_SCALE, interpolation=cv2.INTER_AREA)
@@ -156,6 +164,11 @@ class Film:
         self._writer.release()
         os.replace(self.partial, self.path)
         written = [self.path]
+        if self.still is not None:
+            if self.still_image is None:
+                raise InputError(f"--still: the film of {self.path.name} is only "
+                                 f"{self.frames * FRAME_S:.1f} s long")
+            written.append(write_png(self.path.with_suffix(".png"), self.still_image))
         if self.gif:
             gif = self.path.with_suffix(".gif")
             partial = gif.with_name(f".{gif.stem}.partial.gif")
@@ -206,7 +219,7 @@ def episodes_to_film(arrays: dict[str, np.ndarray], toy_names: list[str], episod
 
 
 def film(config: Config, run_dir: Path, headpose: Artifact, reach_model: Artifact, rbfn: Artifact | None,
-         episodes: list[int], out: Path | None, gif: bool, gui: bool = False,
+         episodes: list[int], out: Path | None, gif: bool, gui: bool = False, still_s: float | None = None,
          progress: Progress = no_progress, say: Callable[[str], None] = lambda _: None) -> list[Path]:
     """Film ``episodes`` of the run (``rbfn``: and a closed-loop trial after each); the files."""
     arrays = headpose.arrays
@@ -227,7 +240,8 @@ def film(config: Config, run_dir: Path, headpose: Artifact, reach_model: Artifac
     names = [str(name) for name in arrays["subject_names"]]
     toy_names = list(config.world.toys)
     folder = run_dir / "videos"
-    films = {k: Film(out or folder / f"{names[arrays['subject'][k]]}_episode{k}.mp4", gif) for k in episodes}
+    films = {k: Film(out or folder / f"{names[arrays['subject'][k]]}_episode{k}.mp4", gif, still_s)
+             for k in episodes}
     try:
         recorded = _replay(config, reach_model, arrays, episodes, gui, progress)
         for k, (camera, episode) in recorded.items():

@@ -23,6 +23,7 @@ from jattn.robot.face import Look
 STRIP_HEIGHT_PX = 170
 CAPTION_HEIGHT_PX = 44  # two lines
 ARROW_M = 0.15  # the fitted head direction, drawn from the headset this long
+ZOOM = 2.5  # the tracker's window, magnified in the eye image's top-right corner (clear of the face)
 SPEED_TOP_DEG_S = 160.0  # the strip's y range: a turning head peaks at 50-150 deg/s
 FONT = cv2.FONT_HERSHEY_SIMPLEX
 BLACK, WHITE, GREY = (0, 0, 0), (255, 255, 255), (150, 150, 150)
@@ -96,6 +97,12 @@ def draw_look(image: np.ndarray, camera: PinholeCamera, look: Look | None) -> No
             cv2.arrowedLine(image, _pixel(uv[0]), _pixel(uv[1]), ORANGE, 2, cv2.LINE_AA, tipLength=0.25)
     else:
         _text(image, look.pose.reason or "lost", (u0, max(v0 - 4, 10)), 0.35, RED)
+    side = int(WINDOW_PX * ZOOM)
+    if side <= min(image.shape[:2]):
+        zoomed = cv2.resize(image[v0:v0 + WINDOW_PX, u0:u0 + WINDOW_PX], (side, side),
+                            interpolation=cv2.INTER_NEAREST)
+        image[:side, -side:] = zoomed
+        cv2.rectangle(image, (image.shape[1] - side, 0), (image.shape[1] - 1, side - 1), colour, 1)
 
 
 def speed_strip(width_px: int, times_s: np.ndarray, tracked: np.ndarray, now: int,

@@ -52,7 +52,7 @@ class FaceTracker:
 
     def lose(self) -> None:
         """Nico looked away: its windows no longer show her."""
-        self.windows = {}
+        self.windows, self.looks = {}, {}
 
     def find(self) -> np.ndarray | None:
         """Search both whole eye images for the headset; where it is (robot frame, m), and the

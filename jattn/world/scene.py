@@ -30,7 +30,7 @@ TABLE_THICKNESS_M = 0.03
 LIGHT_DIRECTION_WORLD = (0.4, 0.3, 1.0)
 LIGHT = {"lightAmbientCoeff": 0.55, "lightDiffuseCoeff": 0.45, "lightSpecularCoeff": 0.0}
 # The GUI's camera: from Nico's right, a little above, following the hand (and the caregiver).
-GUI_CAMERA = {"cameraYaw": 60.0, "cameraPitch": -25.0}
+GUI_CAMERA = {"cameraYaw": 0.0, "cameraPitch": -25.0}  # yaw 0: looking across Nico from its right
 GUI_DISTANCE_M = {"arm": 0.9, "with caregiver": 1.5}
 
 

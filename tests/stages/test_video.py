@@ -41,7 +41,7 @@ def test_an_episode_is_filmed_frame_for_frame_from_its_replay(run_dir, monkeypat
     monkeypatch.chdir(run_dir.parent.parent)
     arrays = _headpose(run_dir).arrays
     k = _second_subjects_last_episode(arrays)
-    assert main(["video", *CI, "--episode", str(k), "--gif"]) == 0
+    assert main(["video", *CI, "--episode", str(k), "--gif", "--still", "0.5"]) == 0
     name = str(arrays["subject_names"][1])
     path = run_dir / "videos" / f"{name}_episode{k}.mp4"
     frames = _decode(path)
@@ -54,6 +54,7 @@ def test_an_episode_is_filmed_frame_for_frame_from_its_replay(run_dir, monkeypat
     assert frames[0].shape == (height, width, 3)
     ok, gif = cv2.imreadanimation(str(path.with_suffix(".gif")))
     assert ok and len(gif.frames) == len(frames)
+    assert cv2.imread(str(path.with_suffix(".png"))).shape == frames[0].shape
     assert not list((run_dir / "videos").glob(".*partial*")), "no partial file is left behind"
 
 
@@ -106,7 +107,8 @@ def test_by_default_one_episode_per_caregiver_style_the_one_fig4_shows(run_dir):
 def test_runs_that_cannot_be_replayed_are_refused(run_dir):
     config = load_config(CI_CONFIG)
     headpose, reach = _headpose(run_dir), load_artifact(run_dir, "reach_model", train_reach.SCHEMA)
-    statistical = dataclasses.replace(config, collect=dataclasses.replace(config.collect, perception="statistical"))
+    modelled = dataclasses.replace(config.collect, perception="statistical")
+    statistical = dataclasses.replace(config, collect=modelled)
     with pytest.raises(InputError, match="drawn from a model"):
         video.film(statistical, run_dir, headpose, reach, None, [0], None, False)
     imported = dataclasses.replace(headpose, meta={**headpose.meta, "metrics": {"source": "file"}})
