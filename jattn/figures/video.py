@@ -161,13 +161,13 @@ class Film:
 
     def close(self) -> list[Path]:
         """Finish the files; the paths written."""
+        if self.still is not None and self.still_image is None:
+            raise InputError(f"--still: the film of {self.path.name} is only {self.frames * FRAME_S:.1f} s "
+                             "long")
         self._writer.release()
         os.replace(self.partial, self.path)
         written = [self.path]
-        if self.still is not None:
-            if self.still_image is None:
-                raise InputError(f"--still: the film of {self.path.name} is only "
-                                 f"{self.frames * FRAME_S:.1f} s long")
+        if self.still_image is not None:
             written.append(write_png(self.path.with_suffix(".png"), self.still_image))
         if self.gif:
             gif = self.path.with_suffix(".gif")
@@ -342,13 +342,13 @@ def _episode_frames(camera: Camera, episode: Episode, extraction_s: float, capti
     return frames
 
 
-def _loop_phase(now_s: float, watched: int, config: Config) -> str:
+def _loop_phase(now_s: float, watched: int, verdict: str, config: Config) -> str:
     onset = config.evaluate.closed_loop_onset_s
     if now_s < onset:
         return "she looks at Nico; Nico tracks her head"
     if now_s < watched * FRAME_S:
         return "she turns to a toy of her choosing; Nico waits for her head to settle"
-    return "her settled head pose -> her network -> the nearest toy; Nico looks at it and points"
+    return f"her settled head pose -> her network -> {verdict}; Nico looks at it and points"
 
 
 def _closed_loop(config: Config, arrays: dict[str, np.ndarray], reach_model: Artifact, rbfn: Artifact,
@@ -379,11 +379,10 @@ def _closed_loop(config: Config, arrays: dict[str, np.ndarray], reach_model: Art
                     robot.pose_arm(pose)
                     camera.shoot(robot, "looking where she looks")
                     scene.frame()
-            verdict = ("her head never settled" if point is None else
-                       f"Nico reads {toy_names[outcome.selected]}: "
-                       f"{'right' if outcome.selected == outcome.looked_at else 'wrong'}")
-            caption = (f"{name}, closed loop: she looks at {toy_names[outcome.looked_at]} of her own accord; "
-                       f"{verdict}")
+            verdict = ("" if point is None else f"{toy_names[outcome.selected]} "
+                       f"({'right' if outcome.selected == outcome.looked_at else 'wrong'})")
+            caption = (f"{name}, closed loop: she looks at {toy_names[outcome.looked_at]} of her own accord"
+                       + ("; her head never settled: Nico gives up" if point is None else ""))
             times = np.arange(len(camera.shots)) * FRAME_S
             tracked = np.full((len(times), 3), np.nan)  # Nico stops tracking once it has read her
             tracked[:watched] = camera.tracked
@@ -394,6 +393,6 @@ def _closed_loop(config: Config, arrays: dict[str, np.ndarray], reach_model: Art
             for j, shot in enumerate(camera.shots):
                 strip = draw.speed_strip(shot.observer.shape[1] + shot.left.shape[1], times, tracked, j,
                                          config.collect.box_filter_frames, markers)
-                phase = _loop_phase(times[j], watched, config)
+                phase = _loop_phase(times[j], watched, verdict, config)
                 films[k].add(draw.compose(shot.observer, shot.left, shot.right, strip,
                                           (caption, f"t = {times[j]:4.1f} s: {phase}")))
