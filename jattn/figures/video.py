@@ -242,20 +242,24 @@ def film(config: Config, run_dir: Path, headpose: Artifact, reach_model: Artifac
     folder = run_dir / "videos"
     films = {k: Film(out or folder / f"{names[arrays['subject'][k]]}_episode{k}.mp4", gif, still_s)
              for k in episodes}
+    subjects: dict[int, int] = {}
+
+    def filmed(k: int, camera: Camera, episode: Episode) -> None:
+        """Checked, and into its film at once: only one episode's pictures are held at a time."""
+        _check_replay(run_dir, arrays, k, episode)
+        name = names[episode.subject]
+        style = str(arrays["subject_style"][episode.subject])
+        caption = (f"{name} (style {style}), episode {k}: Nico points at {toy_names[episode.toy]}; "
+                   f"she looks at {toy_names[episode.attended]}")
+        for frame in _episode_frames(camera, episode, float(arrays["extraction_s"][k]), caption, config):
+            films[k].add(frame)
+        subjects[k] = episode.subject
+        say(f"filmed episode {k} ({name}, {films[k].frames} frames)")
+
     try:
-        recorded = _replay(config, reach_model, arrays, episodes, gui, progress)
-        for k, (camera, episode) in recorded.items():
-            _check_replay(run_dir, arrays, k, episode)
-            name = names[episode.subject]
-            style = str(arrays["subject_style"][episode.subject])
-            caption = (f"{name} (style {style}), episode {k}: Nico points at {toy_names[episode.toy]}; "
-                       f"she looks at {toy_names[episode.attended]}")
-            for frame in _episode_frames(camera, episode, float(arrays["extraction_s"][k]), caption, config):
-                films[k].add(frame)
-            say(f"filmed episode {k} ({name}, {films[k].frames} frames)")
+        _replay(config, reach_model, arrays, episodes, filmed, gui, progress)
         if rbfn is not None:
-            _closed_loop(config, arrays, reach_model, rbfn, {k: recorded[k][1].subject for k in episodes},
-                         films, gui)
+            _closed_loop(config, arrays, reach_model, rbfn, subjects, films, gui)
         written = [path for k in episodes for path in films[k].close()]
     except BaseException:
         for item in films.values():
@@ -269,12 +273,11 @@ class _Filmed(Exception):
 
 
 def _replay(config: Config, reach_model: Artifact, arrays: dict[str, np.ndarray], wanted: list[int],
-            gui: bool, progress: Progress) -> dict[int, tuple[Camera, Episode]]:
-    """Walk the session to each wanted episode and film it; per episode its camera and the episode."""
+            filmed: Callable[[int, Camera, Episode], None], gui: bool, progress: Progress) -> None:
+    """Walk the session to each wanted episode and film it, handing each to ``filmed`` as it ends."""
     names = [str(name) for name in arrays["subject_names"]]
     only = [name for name in names if name in config.caregiver.subjects]
     perceived = arrays["toy_perceived_m"]
-    recorded: dict[int, tuple[Camera, Episode]] = {}
     done = [0]
     last = max(wanted)
 
@@ -287,14 +290,13 @@ def _replay(config: Config, reach_model: Artifact, arrays: dict[str, np.ndarray]
         toy = int(arrays["intended_toy"][k])
         camera = Camera(config, perceived, toy, "Nico points here")
         episode = point_for(*args, watcher=camera, **kwargs)
-        recorded[k] = (camera, episode)
+        filmed(k, camera, episode)
         if k == last:
             raise _Filmed
         return episode
 
     with contextlib.suppress(_Filmed):  # the session ends at the last filmed episode
         visit(config, reach_model.arrays, only or None, point=point, gui=gui)
-    return recorded
 
 
 def _check_replay(run_dir: Path, arrays: dict[str, np.ndarray], k: int, episode: Episode) -> None:
