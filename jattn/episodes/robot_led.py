@@ -103,9 +103,13 @@ def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectCo
     tracked = np.full_like(truth.directions, np.nan)
     watching = truth.times_s >= settings.look_at_toy_s  # before: Nico looks at the toy, not at her
     if statistical is None:
-        # A watcher sees her before Nico does, too; without tracking, no frame needs posing.
-        shown = np.flatnonzero(watching) if track else np.array([], dtype=int)
-        for frame in range(len(truth.times_s)) if watcher is not None else shown:
+        if watcher is not None:
+            frames = np.arange(len(truth.times_s))  # a watcher sees her before Nico does, too
+        elif track:
+            frames = np.flatnonzero(watching)
+        else:
+            frames = np.array([], dtype=int)  # nothing to track, no one to show it to
+        for frame in frames:
             robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[frame], start_s, retract_s, settings))
             audience.person.face(truth.directions[frame])
             if watching[frame] and track:
