@@ -13,7 +13,7 @@ import numpy as np
 from jattn.artifacts import Artifact
 from jattn.config import Config
 from jattn.figures.images import write_png
-from jattn.robot.robot import EYES, Robot
+from jattn.robot.robot import Robot
 from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
 
@@ -28,7 +28,7 @@ def render(config: Config, figures_dir: Path) -> list[Path]:
         size = (settings.width_px, settings.height_px)
         observer = scene.observer_image(settings.observer_eye_m, settings.observer_target_m, *size)
         preview = scene.observer_image(settings.preview_eye_m, settings.preview_target_m, *size)
-        left, right = (scene.render_view(scene.eye_view(side)) for side in EYES)
+        left, right = robot.eye_images()
         cameras = robot.cameras()
         sightings = robot.see_balls({name: (toy.rgb, toy.radius_m) for name, toy in world.toys.items()})
     annotated = [left.copy(), right.copy()]

@@ -59,9 +59,8 @@ class FaceTracker:
         windows to track it in, or None if both eyes do not see it."""
         self.searches += 1
         self.windows = {}
-        scene = self.robot.scene
         cameras = self.robot.cameras()
-        found = [find_headset(scene.render_view(scene.eye_view(side))) for side in EYES]
+        found = [find_headset(image) for image in self.robot.eye_images()]
         if any(uv is None for uv in found):
             return None
         points, errors = triangulate(cameras[0], cameras[1], found[0], found[1])

@@ -83,21 +83,29 @@ class Robot:
         """Midway between the two eyes' focal points."""
         return np.mean([camera.centre_robot for camera in self.cameras()], axis=0)
 
-    def see_balls(self, balls: dict[str, tuple[tuple[float, ...], float]]) -> dict[str, Sighting]:
-        """Stereo vision looking, in one frame of both eyes, for balls (name: colour, radius m)."""
-        images = [to_hsv(self.scene.render_view(self.scene.eye_view(side))) for side in EYES]
+    def eye_images(self) -> list[np.ndarray]:
+        """What both eyes see now (left, right): RGB (H, W, 3) uint8."""
+        return [self.scene.render_view(self.scene.eye_view(side)) for side in EYES]
+
+    def see_balls(self, balls: dict[str, tuple[tuple[float, ...], float]],
+                  images: list[np.ndarray] | None = None) -> dict[str, Sighting]:
+        """Stereo vision looking, in one frame of both eyes (``images``, else rendered now), for
+        balls (name: colour, radius m)."""
+        hsv = [to_hsv(image) for image in (images or self.eye_images())]
         cameras = self.cameras()
-        return {name: locate_ball((images[0], images[1]), cameras, hue_of(rgb), radius_m)
+        return {name: locate_ball((hsv[0], hsv[1]), cameras, hue_of(rgb), radius_m)
                 for name, (rgb, radius_m) in balls.items()}
 
     def see_ball(self, rgb: tuple[float, ...], radius_m: float) -> Sighting:
         """Stereo vision looking for a ball of this colour and size in both eyes' images."""
         return self.see_balls({"ball": (rgb, radius_m)})["ball"]
 
-    def see_hand(self) -> Sighting:
-        """Where the eyes see Nico's own (configured) hand, as it is posed now."""
+    def see_hand(self, images: list[np.ndarray] | None = None) -> Sighting:
+        """Where the eyes see Nico's own (configured) hand, as it is posed now (in ``images``,
+        else rendered now)."""
         marker, arm = self.config.world.hand_marker, self.config.world.arm
-        return self.see_ball(marker.right_rgb if arm == "right" else marker.left_rgb, marker.radius_m)
+        rgb = marker.right_rgb if arm == "right" else marker.left_rgb
+        return self.see_balls({"hand": (rgb, marker.radius_m)}, images)["hand"]
 
     def perceive_toys(self) -> list[np.ndarray]:
         """Each toy's position by stereo vision: found from a look at the table, refined foveated.
