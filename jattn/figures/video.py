@@ -29,6 +29,7 @@ import contextlib
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 
 import cv2
@@ -49,8 +50,8 @@ from jattn.figures import video_frames as draw
 from jattn.figures.images import write_png
 from jattn.figures.social_delay import typical_episode
 from jattn.learning.attention import networks_from_arrays
-from jattn.perception.blobs import hue_of, to_hsv
-from jattn.perception.locate import Sighting, locate_ball
+from jattn.learning.rbfn import RBFNetworkRegressor
+from jattn.perception.locate import Sighting
 from jattn.robot.robot import EYES, Arm, Robot
 from jattn.world import subjects as behaviour
 from jattn.world.scene import Scene
@@ -86,7 +87,7 @@ class Camera:
         return list(self.config.world.toys)
 
     def sighted(self, robot: Robot, toy: int, sighting: Sighting) -> None:
-        images = [robot.scene.render_view(robot.scene.eye_view(side)) for side in EYES]
+        images = robot.eye_images()
         for image, camera in zip(images, robot.cameras(), strict=True):
             if sighting.seen:  # where stereo vision located it now: the position Nico records
                 draw.draw_toys(image, camera, self.toys_m, self.names, None, "")
@@ -115,13 +116,9 @@ class Camera:
 
     def eyes(self, robot: Robot, doing: str) -> tuple[np.ndarray, np.ndarray]:
         """Both eyes now, with the toys, the hand where stereo finds it and the tracker's looks."""
-        scene, world = robot.scene, self.config.world
-        images = [scene.render_view(scene.eye_view(side)) for side in EYES]
-        cameras = robot.cameras()
-        marker = world.hand_marker
-        rgb = marker.right_rgb if world.arm == "right" else marker.left_rgb
-        hand = locate_ball((to_hsv(images[0]), to_hsv(images[1])), cameras, hue_of(rgb), marker.radius_m)
-        for side, image, camera in zip(EYES, images, cameras, strict=True):
+        images = robot.eye_images()
+        hand = robot.see_hand(images)  # in the very images shown
+        for side, image, camera in zip(EYES, images, robot.cameras(), strict=True):
             draw.draw_look(image, camera, robot.face.looks.get(side))
             draw.draw_toys(image, camera, self.toys_m, self.names, self.chosen, self.chosen_label)
             draw.draw_ball(image, camera, hand.position, "hand", draw.BLUE)
@@ -259,7 +256,9 @@ def film(config: Config, run_dir: Path, headpose: Artifact, reach_model: Artifac
     try:
         _replay(config, reach_model, arrays, episodes, filmed, gui, progress)
         if rbfn is not None:
-            _closed_loop(config, arrays, reach_model, rbfn, subjects, films, gui)
+            networks = networks_from_arrays(rbfn.arrays)
+            for k, index in subjects.items():
+                _closed_loop(config, arrays, reach_model, networks, index, films[k], gui)
         written = [path for k in episodes for path in films[k].close()]
     except BaseException:
         for item in films.values():
@@ -333,14 +332,20 @@ def _episode_frames(camera: Camera, episode: Episode, extraction_s: float, capti
     if np.isfinite(episode.delay_estimated_s):
         markers.append(draw.Marker(episode.complete_s + episode.delay_estimated_s,
                                    f"still (delay {episode.delay_estimated_s:.2f} s)", draw.BLUE))
+    return _compose(camera.shots, episode.times_s, episode.tracked, markers, caption,
+                    lambda now: _phase(now, episode, extraction_s, config), config)
+
+
+def _compose(shots: list[Shot], times_s: np.ndarray, tracked: np.ndarray, markers: list[draw.Marker],
+             caption: str, phase: Callable[[float], str], config: Config) -> list[np.ndarray]:
+    """The film's frames: each shot with the speed strip up to it and the caption."""
     frames = []
-    for k, shot in enumerate(camera.shots):
-        now = float(episode.times_s[k])
-        strip = draw.speed_strip(shot.observer.shape[1] + shot.left.shape[1], episode.times_s, episode.tracked,
-                                 k, config.collect.box_filter_frames, markers)
-        phase = _phase(now, episode, extraction_s, config)
+    for k, shot in enumerate(shots):
+        strip = draw.speed_strip(shot.observer.shape[1] + shot.left.shape[1], times_s, tracked, k,
+                                 config.collect.box_filter_frames, markers)
+        now = float(times_s[k])
         frames.append(draw.compose(shot.observer, shot.left, shot.right, strip,
-                                   (caption, f"t = {now:4.1f} s: {phase}")))
+                                   (caption, f"t = {now:4.1f} s: {phase(now)}")))
     return frames
 
 
@@ -353,48 +358,43 @@ def _loop_phase(now_s: float, watched: int, verdict: str, config: Config) -> str
     return f"her settled head pose -> her network -> {verdict}; Nico looks at it and points"
 
 
-def _closed_loop(config: Config, arrays: dict[str, np.ndarray], reach_model: Artifact, rbfn: Artifact,
-                 subjects: dict[int, int], films: dict[int, Film], gui: bool) -> None:
-    """After each filmed episode, one closed-loop trial with the same caregiver."""
-    networks = networks_from_arrays(rbfn.arrays)
-    names = [str(name) for name in arrays["subject_names"]]
+def _closed_loop(config: Config, arrays: dict[str, np.ndarray], reach_model: Artifact,
+                 networks: dict[str, RBFNetworkRegressor], index: int, film: Film, gui: bool) -> None:
+    """One closed-loop trial with caregiver ``index``, into ``film``. In a scene of its own: where
+    Nico last looked would otherwise change how it finds her face, and so the trial, with
+    which other caregivers were filmed before her."""
+    name = str(arrays["subject_names"][index])
     perceived, true = arrays["toy_perceived_m"], arrays["toy_true_m"]
     toy_names = list(config.world.toys)
+    camera = Camera(config, perceived, -1, "")
     with Scene(config.world, gui=gui) as scene:
         robot = Robot(scene, config, Arm.from_arrays(reach_model.arrays))
         shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
-        for k, index in subjects.items():
-            name = names[index]
-            audience = engage(robot, person, arrays["subject_seat_m"][index])
-            camera = Camera(config, perceived, -1, "")
-            rng = generator(config.run.seed, f"video/closed-loop/{name}")
-            outcome, point = trial(robot, audience, behaviour.subject_from_arrays(arrays, index), index,
-                                   (networks[name], networks[MIXED]), perceived, true, shoulder, config, rng,
-                                   camera)
-            watched = len(camera.shots)
-            if point is not None:  # Nico looks at the toy it read and points at it
-                robot.look_at(perceived[outcome.selected])
-                camera.chosen, camera.chosen_label = outcome.selected, "Nico reads: this toy"
-                poses = list(point.joint_angles) + [point.joint_angles[-1]] * int(CLOSED_LOOP_HOLD_S / FRAME_S)
-                for pose in poses:
-                    robot.pose_arm(pose)
-                    camera.shoot(robot, "looking where she looks")
-                    scene.frame()
-            verdict = ("" if point is None else f"{toy_names[outcome.selected]} "
-                       f"({'right' if outcome.selected == outcome.looked_at else 'wrong'})")
-            caption = (f"{name}, closed loop: she looks at {toy_names[outcome.looked_at]} of her own accord"
-                       + ("; her head never settled: Nico gives up" if point is None else ""))
-            times = np.arange(len(camera.shots)) * FRAME_S
-            tracked = np.full((len(times), 3), np.nan)  # Nico stops tracking once it has read her
-            tracked[:watched] = camera.tracked
-            onset = config.evaluate.closed_loop_onset_s
-            markers = [draw.Marker(onset, "she decides", draw.GREEN)]
-            if np.isfinite(outcome.settle_s):
-                markers.append(draw.Marker(onset + outcome.settle_s, "Nico reads her", draw.RED))
-            for j, shot in enumerate(camera.shots):
-                strip = draw.speed_strip(shot.observer.shape[1] + shot.left.shape[1], times, tracked, j,
-                                         config.collect.box_filter_frames, markers)
-                phase = _loop_phase(times[j], watched, verdict, config)
-                films[k].add(draw.compose(shot.observer, shot.left, shot.right, strip,
-                                          (caption, f"t = {times[j]:4.1f} s: {phase}")))
+        audience = engage(robot, person, arrays["subject_seat_m"][index])
+        rng = generator(config.run.seed, f"video/closed-loop/{name}")
+        subject = behaviour.subject_from_arrays(arrays, index)
+        outcome, point = trial(robot, audience, subject, index, (networks[name], networks[MIXED]), perceived,
+                               true, shoulder, config, rng, camera)
+        if point is not None:  # Nico looks at the toy it read and points at it
+            robot.look_at(perceived[outcome.selected])
+            camera.chosen, camera.chosen_label = outcome.selected, "Nico reads: this toy"
+            for pose in [*point.joint_angles, *[point.joint_angles[-1]] * int(CLOSED_LOOP_HOLD_S / FRAME_S)]:
+                robot.pose_arm(pose)
+                camera.shoot(robot, "looking where she looks")
+                scene.frame()
+    watched = len(camera.tracked)  # the frames Nico watched her
+    verdict = ("" if point is None else f"{toy_names[outcome.selected]} "
+               f"({'right' if outcome.selected == outcome.looked_at else 'wrong'})")
+    caption = (f"{name}, closed loop: she looks at {toy_names[outcome.looked_at]} of her own accord"
+               + ("; her head never settled: Nico gives up" if point is None else ""))
+    times = np.arange(len(camera.shots)) * FRAME_S
+    tracked = np.full((len(times), 3), np.nan)  # Nico stops tracking once it has read her
+    tracked[:watched] = camera.tracked
+    onset = config.evaluate.closed_loop_onset_s
+    markers = [draw.Marker(onset, "she decides", draw.GREEN)]
+    if np.isfinite(outcome.settle_s):
+        markers.append(draw.Marker(onset + outcome.settle_s, "Nico reads her", draw.RED))
+    for frame in _compose(camera.shots, times, tracked, markers, caption,
+                          partial(_loop_phase, watched=watched, verdict=verdict, config=config), config):
+        film.add(frame)

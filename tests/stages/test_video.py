@@ -58,15 +58,21 @@ def test_an_episode_is_filmed_frame_for_frame_from_its_replay(run_dir, monkeypat
     assert not list((run_dir / "videos").glob(".*partial*")), "no partial file is left behind"
 
 
-def test_the_closed_loop_trial_follows_the_episode(run_dir, monkeypatch):
+def test_the_closed_loop_trial_follows_the_episode_and_a_film_is_the_same_alone(run_dir, monkeypatch):
     monkeypatch.chdir(run_dir.parent.parent)
     arrays = _headpose(run_dir).arrays
+    chosen = video.episodes_to_film(arrays, list(load_config(CI_CONFIG).world.toys), None, None, None)
+    k = chosen[-1]  # filmed after the others when all are
     out = run_dir / "videos" / "loop.mp4"
-    assert main(["video", *CI, "--episode", "0", "--closed-loop", "--out", str(out)]) == 0
-    episode_frames = arrays["frame_start"][1] - arrays["frame_start"][0]
+    assert main(["video", *CI, "--episode", str(k), "--closed-loop", "--out", str(out)]) == 0
+    episode_frames = arrays["frame_start"][k + 1] - arrays["frame_start"][k]
     config = load_config(CI_CONFIG)
     # She turns after the onset; Nico watches until her head settles (or gives up), then points.
     assert len(_decode(out)) > episode_frames + config.evaluate.closed_loop_onset_s * 10
+    # Filmed beside the other styles' episodes, the film is the same: nothing carries over.
+    assert main(["video", *CI, "--closed-loop"]) == 0
+    name = str(arrays["subject_names"][arrays["subject"][k]])
+    assert (run_dir / "videos" / f"{name}_episode{k}.mp4").read_bytes() == out.read_bytes()
 
 
 def test_a_replay_that_differs_from_the_record_is_refused_and_nothing_written(run_dir, monkeypatch, capsys):
