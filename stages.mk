@@ -52,7 +52,7 @@ $(RUNDIR)/learners_tuning.npz: $(RUNDIR)/reach_model.npz $(call section,run worl
 	$(JATTN) tune-learners $(COMMON)
 
 # compare-learners: The active, passive and reinforcement learners on one statistical world; Fig. 8.
-# Also writes figures/fig8.png.
+# Also writes figures/fig8.png, figures/fig8_control.png.
 TARGET_compare_learners := $(RUNDIR)/learners.npz
 $(RUNDIR)/learners.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn babble learners) $(SOURCES)
 	$(JATTN) compare-learners $(COMMON)

@@ -49,15 +49,19 @@ evaluate:
 
 learners:
   seeds: [0, 1]
+  caregivers: 2
   test_trials_per_subject: 20
   active_checkpoints: [5, 10]
+  active_same_checkpoints: [3, 5]
   passive_checkpoints: [100, 300]
+  passive_same_checkpoints: [100, 200]
   reinforcement_checkpoints: [300, 1000]
+  reinforcement_same_checkpoints: [300, 500]
   rl_session_steps: 500
 
 tuning:
   seeds: [1000]
-  candidates: 2
+  candidates_per_dimension: 1
 
 active:
   seeds: [0]
@@ -65,6 +69,8 @@ active:
   budget: 12
   checkpoints: [6, 12]
   test_trials_per_subject: 10
+  levels_same: [0.4, 0.5]    # below uniform at 12 points at this size (~55-60%)
+  levels_mixed: [0.4, 0.5]
 
 render:
   width_px: 320

@@ -288,34 +288,38 @@ evaluate:
   settle_away_deg: 5.0       # and only once it has turned this far from where it looked before
 
 learners:
-  # compare-learners (issue 13): the paper's active learner against a passive (Nagai et al.
-  # 2003) and a reinforcement learner (Triesch et al. 2006) on one statistical world
-  # (collect.calibration_frames calibrate its tracker), the same held-out trials for all.
-  seeds: [0, 1, 2, 3, 4]
+  # compare-learners: the paper's active learner against a passive (Nagai et al. 2003) and a
+  # reinforcement learner (Triesch et al. 2006) on one statistical world per seed
+  # (collect.calibration_frames calibrate its tracker), the same held-out trials for all
+  # (docs/learners.md).
+  seeds: [0, 1, 2, 3, 4, 5, 6, 7]
+  people: population        # each seed draws its own caregivers: intervals over seeds are over people
+  caregivers: 5
   test_trials_per_subject: 100
-  active_checkpoints: [5, 10, 20, 50, 100, 200, 500]     # joint-attention samples (points)
-  # The literature's numbers (Nagai: ~2x10^5 events for ~80%; Triesch: 10^4-10^5 steps) lie
-  # inside the budgets.
-  passive_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000]  # her gaze events
-  reinforcement_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000]  # 10 Hz time steps
+  levels: [0.6, 0.7, 0.8]   # where each seed's curve is read (reached by every learner, and 80%)
+  # Budgets: until the curves flatten. The literature's numbers (Nagai: ~2x10^5 events for
+  # ~80%; Triesch: 10^4-10^5 steps) lie inside them. mixed: all caregivers' experience
+  # together; same: one caregiver's.
+  active_checkpoints: [5, 10, 20, 50, 100, 200, 500]      # Nico's points
+  active_same_checkpoints: [3, 5, 10, 20, 50, 100]
+  passive_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000, 1000000, 3000000]  # her gaze events
+  passive_same_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000]
+  reinforcement_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000, 1000000]  # 10 Hz time steps
+  reinforcement_same_checkpoints: [1000, 3000, 10000, 30000, 100000, 200000]
   rl_session_steps: 3000    # 5 min with one caregiver, then the next
   rl_pause_s: 1.0           # she looks at Nico this long between gaze events
   reinforcement_algorithm: sarsa
   # Overrides of the learners' own parameters (learning/active.py, passive.py and
-  # reinforcement.py give each default and whether it is from the source). These are the
-  # winners of `make tune-learners` (runs/default/learners_tuning.yaml: 16 candidates per
-  # learner, seeds 1000-1001, mean accuracy over the checkpoints); only parameters that no
-  # source gives.
-  active: {spread_scale: 0.919, goal_scale: 0.521}
-  passive: {learning_rate: 0.0495, hidden_units: 21, input_gain: 7.46, gate_midpoint_events: 2220,
-            gate_width_events: 1100, capture_deg: 19.8}
-  reinforcement: {learning_rate: 0.0223, discount: 0.84, temperature: 0.147, yaw_bins: 5, pitch_bins: 7,
-                  reward_face: 0.178, habituation_time_steps: 11.9, recovery_time_steps: 273}
+  # reinforcement.py give each default and whether it is from the source): the winners of
+  # `make tune-learners` (runs/default/learners_tuning.yaml), only parameters no source gives.
+  active: {}
+  passive: {}
+  reinforcement: {}
 
 tuning:
-  # tune-learners: the same random search for every learner (jattn/stages/tune_learners.py).
-  seeds: [1000, 1001]        # never among learners.seeds (refused)
-  candidates: 16             # per learner; the first is its module's hand-set defaults
+  # tune-learners: the same Sobol search for every learner (jattn/stages/tune_learners.py).
+  seeds: [1000, 1001]        # never among learners.seeds (refused); their own people
+  candidates_per_dimension: 8   # after the module's defaults, rounded up to a power of two
 
 render:
   # The caregiver's side of the table, above and to Nico's right (the viewpoint of Fig. 2).

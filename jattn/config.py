@@ -318,15 +318,26 @@ class EvaluateConfig:
 
 @dataclass(frozen=True)
 class LearnersConfig:
-    """``compare-learners``: three joint-attention learners on one world (Fig. 8)."""
+    """``compare-learners``: three joint-attention learners on one world per seed (Fig. 8)."""
 
     seeds: tuple[int, ...] = _range(ge=0, min_length=1, default=(0, 1, 2, 3, 4))
+    # population: each seed draws its own caregivers (intervals over seeds are over people);
+    # named: caregiver.subjects on every seed.
+    people: Literal["population", "named"] = "population"
+    caregivers: int = _range(ge=1, le=50, default=5)  # drawn per seed (people: population)
     test_trials_per_subject: int = _range(ge=1, le=100_000, default=100)
+    levels: tuple[float, ...] = _range(gt=0, lt=1, min_length=1, default=(0.6, 0.7, 0.8))
+    # Experience at each checkpoint: mixed counts all caregivers' together, same one caregiver's.
     active_checkpoints: tuple[int, ...] = _range(ge=2, min_length=1, default=(5, 10, 20, 50, 100, 200, 500))
+    active_same_checkpoints: tuple[int, ...] = _range(ge=2, min_length=1, default=(3, 5, 10, 20, 50, 100))
     passive_checkpoints: tuple[int, ...] = _range(ge=1, min_length=1,
                                                   default=(1000, 3000, 10_000, 30_000, 100_000, 300_000))
+    passive_same_checkpoints: tuple[int, ...] = _range(ge=1, min_length=1,
+                                                       default=(1000, 3000, 10_000, 30_000, 100_000))
     reinforcement_checkpoints: tuple[int, ...] = _range(ge=1, min_length=1,
                                                         default=(1000, 3000, 10_000, 30_000, 100_000, 300_000))
+    reinforcement_same_checkpoints: tuple[int, ...] = _range(ge=1, min_length=1,
+                                                             default=(1000, 3000, 10_000, 30_000, 100_000))
     rl_session_steps: int = _range(ge=1, default=3000)
     rl_pause_s: float = _range(ge=0, lt=60, default=1.0)
     reinforcement_algorithm: Literal["sarsa", "q_learning"] = "sarsa"
@@ -342,7 +353,9 @@ class TuningConfig:
     """``tune-learners``: the same search for every learner's unsourced parameters."""
 
     seeds: tuple[int, ...] = _range(ge=0, min_length=1, default=(1000, 1001))
-    candidates: int = _range(ge=1, le=1000, default=16)
+    # A scrambled Sobol design of at least this many candidates per tuned dimension (rounded
+    # up to a power of two), after the module's defaults.
+    candidates_per_dimension: int = _range(ge=1, le=1000, default=8)
 
 
 @dataclass(frozen=True)
@@ -355,6 +368,11 @@ class ActiveConfig:
     budget: int = _range(ge=2, le=10_000, default=100)  # points per caregiver (the paper's 100)
     checkpoints: tuple[int, ...] = _range(ge=2, min_length=1, default=(5, 10, 20, 30, 50, 75, 100))
     test_trials_per_subject: int = _range(ge=1, le=100_000, default=100)
+    # Accuracies whose crossing, per seed, compares the policies. Below uniform's plateau at
+    # default size (same-subject ~96%, mixed ~81% from ~50 points on), where the curves still
+    # climb: a crossing read on the plateau is decided by noise.
+    levels_same: tuple[float, ...] = _range(gt=0, lt=1, min_length=1, default=(0.8, 0.9))
+    levels_mixed: tuple[float, ...] = _range(gt=0, lt=1, min_length=1, default=(0.6, 0.7))
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,10 @@ nothing is rendered: her head follows the subject model (``world/subjects``) and
 of it is drawn from her tracker model, so that 10^5 gaze events or time steps cost seconds.
 
 - ``People``: the caregivers as the learners' world holds them -- seat, where she looks back
-  to, her tracker model; the toys as Nico surveyed them and where they are.
+  to, her tracker model, where Nico found her face; the toys as Nico surveyed them and where
+  they are. Learners receive only what Nico perceives: ``face_direction`` and
+  ``toy_directions`` read her face and the toys where Nico found them, and ``seen_toys_m``
+  gives toys placed anew where Nico's stereo would put them.
 - ``rest_poses``: her perceived head pose while she rests on given toys (the middle of a
   dwell: where every learner reads her, and where the test reads her).
 - ``CaregiverFrames``: one caregiver at 10 Hz for the reinforcement learner -- gaze events in
@@ -45,35 +48,54 @@ class People:
     toys_perceived_m: np.ndarray  # (K, 3) where Nico's survey put them
     eyes_centre_m: np.ndarray  # Nico's eyes (looking at her): the origin of its gaze directions
     caregiver: CaregiverConfig = field(default_factory=CaregiverConfig)  # her sway at rest
+    faces_m: np.ndarray | None = None  # (S, 3) where Nico found her face (None: at her head)
+    # Per axis, the rms error of Nico's stereo on the surveyed toys (m): how far from the truth
+    # it would put a toy placed anew (``seen_toys_m``).
+    stereo_error_sd_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
     def toy_directions(self, toys_m: np.ndarray | None = None) -> np.ndarray:
-        """Unit directions from Nico's eyes to the toys ((..., K, 3) m; its survey's by default)."""
+        """Unit directions from Nico's eyes to toys as Nico perceives them ((..., K, 3) m; its
+        survey's by default)."""
         offsets = (self.toys_perceived_m if toys_m is None else toys_m) - self.eyes_centre_m
         return offsets / np.linalg.norm(offsets, axis=-1, keepdims=True)
 
-    def face_direction(self, subject: int) -> np.ndarray:
-        return unit(self.heads_m[subject] - self.eyes_centre_m)
+    def face_direction(self, subjects: int | list[int]) -> np.ndarray:
+        """Unit direction from Nico's eyes to her face where Nico found it (the mean over
+        ``subjects`` when several: where a learner of them all starts its gaze)."""
+        faces = self.heads_m if self.faces_m is None else self.faces_m
+        return unit(np.mean(faces[np.atleast_1d(subjects)], axis=0) - self.eyes_centre_m)
+
+    def seen_toys_m(self, toys_m: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        """Where Nico's stereo puts toys at ``toys_m`` (..., 3): the truth plus an error of the
+        survey's size per axis (statistical stereo: rendering every layout is too slow)."""
+        return toys_m + rng.normal(0.0, 1.0, toys_m.shape) * self.stereo_error_sd_m
 
 
 def calibrate_people(config: Config, subjects: list[SubjectConfig], noise: np.random.Generator,
                      reach_model: dict[str, np.ndarray], points: int, rng: np.random.Generator,
-                     camera_seed: tuple[int, str]) -> tuple[People, list[tuple[np.ndarray, np.ndarray]]]:
+                     camera_seed: tuple[int, str]
+                     ) -> tuple[People, list[tuple[int, np.ndarray, np.ndarray]], float]:
     """Render the survey and each caregiver's tracker calibration (the only rendering), and
     point ``points`` times for them (the active learner's samples: statistical tracking, the
-    subjects in turn): the people, and the (head pose, recorded toy position) samples in order."""
+    subjects in turn): the people; the (subject, head pose, recorded toy position) samples in
+    the order of turns; and the mean length of one point episode (s), as the scene's clock
+    counts it."""
     each = -(-points // len(subjects))
-    samples: list[tuple[int, np.ndarray, np.ndarray]] = []
+    samples: list[tuple[int, int, np.ndarray, np.ndarray]] = []
+    lengths_s: list[float] = []
 
     def point(robot: Robot, audience: Audience, table: Table, index: int, tracker: TrackerModel) -> None:
         for turn in range(each):
             episode = point_for(robot, audience, table, subjects[index], config, rng, index, 0,
                                 (tracker, noise))
             pose = episode.pose_at(episode.complete_s + config.collect.extraction_delay_s)
-            samples.append((turn * len(subjects) + index, pose, episode.toy_position_m))
+            samples.append((turn * len(subjects) + index, index, pose, episode.toy_position_m))
+            lengths_s.append(len(episode.times_s) * FRAME_S)
 
     people = visit_people(config, subjects, noise, reach_model, point, camera_seed)
     samples.sort(key=lambda sample: sample[0])
-    return people, [(pose, toy_m) for _, pose, toy_m in samples[:points]]
+    point_s = float(np.mean(lengths_s)) if lengths_s else float("nan")
+    return people, [(who, pose, toy_m) for _, who, pose, toy_m in samples[:points]], point_s
 
 
 def visit_people(config: Config, subjects: list[SubjectConfig], noise: np.random.Generator,
@@ -91,7 +113,7 @@ def visit_people(config: Config, subjects: list[SubjectConfig], noise: np.random
         true = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
         table = Table(list(perceived), true, scene.true_link_position(f"{config.world.arm}_shoulder_link"))
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
-        heads, eyes, trackers = [], [], []
+        heads, eyes, faces, trackers = [], [], [], []
         for index, subject in enumerate(subjects):
             audience = engage(robot, person, behaviour.seat(config.caregiver, subject))
             tracker, _, _ = calibrate(robot, audience, table, config.collect.calibration_frames,
@@ -99,11 +121,13 @@ def visit_people(config: Config, subjects: list[SubjectConfig], noise: np.random
             audience = watch_still(robot, audience, noise, (tracker, noise))
             heads.append(audience.head_m)
             eyes.append(audience.eyes_m)
+            faces.append(audience.face_m)
             trackers.append(tracker)
             visit(robot, audience, table, index, tracker)
     # Toy directions from Nico's eyes as they are while it looks at a caregiver.
+    stereo_sd = np.sqrt(np.mean((perceived - true) ** 2, axis=0))
     return People(subjects, np.array(heads), np.array(eyes), trackers, true, perceived, np.mean(eyes, axis=0),
-                  config.caregiver)
+                  config.caregiver, np.array(faces), stereo_sd)
 
 
 def rest_poses(people: People, subject: int, toys_m: np.ndarray, rng: np.random.Generator,

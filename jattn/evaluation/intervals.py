@@ -49,3 +49,52 @@ def crossing(checkpoints: np.ndarray, curve: np.ndarray, level: float) -> float 
         return float(checkpoints[k])
     x0, x1 = np.log(checkpoints[k - 1]), np.log(checkpoints[k])
     return float(np.exp(x0 + fraction * (x1 - x0)))
+
+
+def crossings(checkpoints: np.ndarray, curves: np.ndarray, level: float) -> np.ndarray:
+    """``crossing`` for each seed's curve (rows of ``curves``): (seeds,), NaN where a seed's
+    curve never reaches ``level`` within its checkpoints. ``checkpoints``: (C,) shared, or
+    (seeds, C) when each seed counts its experience on its own axis (e.g. gaze events)."""
+    curves = np.asarray(curves, dtype=float)
+    axes = np.broadcast_to(np.asarray(checkpoints, dtype=float), curves.shape)
+    found = [crossing(axis, curve, level) for axis, curve in zip(axes, curves, strict=True)]
+    return np.array([np.nan if value is None else value for value in found])
+
+
+def geometric_interval(values: np.ndarray) -> dict:
+    """Geometric mean of positive per-seed values and its 95% Student-t interval on their
+    logarithms (counts and factors are positive and skewed: a ratio's interval belongs on the
+    log scale). Empty input gives None throughout; one value gives itself as both ends."""
+    values = np.asarray(values, dtype=float)
+    if not len(values):
+        return {"mean": None, "low": None, "high": None}
+    mean, low, high = t_interval(np.log(values))
+    return {"mean": float(np.exp(mean)), "low": float(np.exp(low)), "high": float(np.exp(high))}
+
+
+def level_summary(checkpoints: np.ndarray, curves: np.ndarray, level: float) -> dict:
+    """Where each seed's curve reaches ``level``: the geometric mean and 95% interval over the
+    seeds that reached it, how many did (``seeds_reached`` of ``seeds``) and the per-seed values
+    (None: not within the budget, the last checkpoint)."""
+    found = crossings(checkpoints, curves, level)
+    reached = found[np.isfinite(found)]
+    return {**geometric_interval(reached), "seeds_reached": int(len(reached)), "seeds": int(len(found)),
+            "budget": float(np.min(np.asarray(checkpoints)[..., -1])),
+            "per_seed": [None if not np.isfinite(value) else float(value) for value in found]}
+
+
+def factor_summary(baseline: np.ndarray, active: np.ndarray, baseline_budget: float) -> dict:
+    """How many times the baseline's experience the active learner's is, per seed, to a level:
+    ``baseline`` and ``active`` (seeds,) are their crossings in the same unit (NaN: not reached).
+    A seed where the active learner does not reach the level gives no factor; where only the
+    baseline does not, its budget stands in and the factor is a lower bound ("more than").
+    The geometric mean and 95% t-interval over the seeds with a factor; ``more_than`` when any
+    of them is a lower bound; ``seeds_reached``: seeds where both reached it."""
+    baseline, active = np.asarray(baseline, dtype=float), np.asarray(active, dtype=float)
+    usable = np.isfinite(active)
+    bounded = usable & ~np.isfinite(baseline)
+    factors = np.where(np.isfinite(baseline), baseline, baseline_budget) / np.where(usable, active, 1.0)
+    return {**geometric_interval(factors[usable]), "more_than": bool(bounded.any()),
+            "seeds_reached": int(np.sum(usable & np.isfinite(baseline))), "seeds": int(len(active)),
+            "active_seeds_reached": int(usable.sum()),
+            "per_seed": [float(factor) if ok else None for factor, ok in zip(factors, usable, strict=True)]}

@@ -3,92 +3,158 @@ from ``runs/<run>/learners.yaml`` and ``learners_tuning.yaml``; nothing here com
 
 from __future__ import annotations
 
-import math
-
-from jattn.core.timing import FRAME_S
-
-# (learner, label, the unit in its metric names, the unit it counts in)
-NAMES = (("active", "active: Nico points (the paper)", "samples", "points"),
-         ("passive", "passive, toys placed anew (after Nagai et al. 2003)", "samples", "events"),
-         ("passive_fixed", "passive, toys where they are", "samples", "events"),
-         ("rl", "reinforcement (after Triesch et al. 2006)", "steps", "steps"))
+NAMES = (("active", "active: Nico points (the paper)"),
+         ("passive", "passive, toys placed anew (after Nagai et al. 2003)"),
+         ("passive_fixed", "passive, toys where they are"),
+         ("rl", "reinforcement (after Triesch et al. 2006)"))
+SETTINGS = (("same", "Same-subject (one learner per caregiver, her experience alone; the paper's Fig. 8)"),
+            ("mixed", "Mixed (one learner of all caregivers, in turn)"))
+CONTROLS = (("rbfn_pointing", "the paper's RBFN", "Nico's points"),
+            ("network_pointing", "the passive learner's network", "Nico's points"),
+            ("rbfn_gazefollowing", "the paper's RBFN", "gaze-following labels"),
+            ("network_gazefollowing", "the passive learner's network", "gaze-following labels"))
 TUNED = ("active", "passive", "reinforcement")  # the learners tune-learners searches for
+# What each learner receives: the side-by-side table (inputs and updates; budgets and tuning
+# come from the artifacts).
+RECEIVES = {
+    "active": ("her head pose as tracked 2 s after the arm stops; the pointed toy where Nico's stereo saw it",
+               "the paper's RBFN refit at every checkpoint, (spread, goal) by 5-fold CV on its own samples"),
+    "passive": ("her tracked resting head pose; her face where Nico found it; the toys where Nico's stereo "
+                "puts them (placed anew: the survey's error)",
+                "blocks of events, then minibatch back-propagation replaying its latest successes, a decaying rate"),
+    "rl": ("her tracked head pose every 10 Hz frame while Nico looks at her, what is at its fovea (through "
+           "the reward); its grid spans the directions from her face to the toys as Nico perceived them",
+           "SARSA with softmax, a step decaying with each pair's visits"),
+}
 
 
-def _count(value: float | None, budget: int, unit: str) -> str:
-    return f"not within {budget:,} {unit}" if value is None else f"{value:,.0f} {unit}"
+def _interval(record: dict, scale: float = 1.0, digits: int = 0) -> str:
+    if record["mean"] is None:
+        return "n/a"
+    fmt = f"{{:,.{digits}f}}"
+    return (f"{fmt.format(scale * record['mean'])} [{fmt.format(scale * record['low'])}, "
+            f"{fmt.format(scale * record['high'])}]")
+
+
+def _reached(record: dict, unit: str, scale: float = 1.0) -> str:
+    """Where the seeds' curves reach a level: geometric mean [95%] over those that did."""
+    if not record["seeds_reached"]:
+        return f"not within {scale * record['budget']:,.0f} {unit} (0/{record['seeds']})"
+    return f"{_interval(record, scale)} ({record['seeds_reached']}/{record['seeds']})"
+
+
+def _factor(record: dict) -> str:
+    if record["mean"] is None:
+        return f"n/a (the active learner reached it on 0/{record['seeds']})"
+    more = "more than " if record["more_than"] else ""
+    digits = 1 if record["mean"] < 100 else 0
+    return (f"{more}{_interval(record, digits=digits)} ({record['seeds_reached']}/{record['seeds']} both, "
+            f"{record['active_seeds_reached']} active)")
 
 
 def section(learners: dict | None, tuning: dict | None, paper: dict) -> str:
-    lines = ["## Fig. 8 measured: the active, the passive and the reinforcement learner on one world", ""]
+    lines = ["## Fig. 8 measured: the active, the passive and the reinforcement learner", ""]
     if learners is None:
         return "\n".join(lines + ["Not measured in this run: `make fig8` measures it."])
     m = learners["metrics"]
-    event_s = m["gaze_event_s_mean"]
-    lines += [f"Mean over {m['seeds']} seeds (`learners.yaml`; Fig. 8 shows the 95% intervals). The same "
-              "held-out caregiver-led trials for every learner and checkpoint; chance "
-              f"{100 * m['chance']:.1f}%. Where a mean curve crosses a level: log-linear between checkpoints.",
-              "",
-              "| learner | to 80% | to 90% | accuracy at its budget |", "|---|---|---|---|"]
-    for name, label, key, unit in NAMES:
-        budget = m[f"budget_{name}"]
-        lines.append(f"| {label} | {_count(m[f'{key}_to_80_{name}'], budget, unit)} | "
-                     f"{_count(m[f'{key}_to_90_{name}'], budget, unit)} | "
-                     f"{100 * m[f'final_accuracy_{name}']:.1f}% after {budget:,} {unit} |")
-    lines += ["", _factor(m, event_s, paper)]
-    lines += ["", f"One of her gaze events lasts {event_s:.1f} s on average (latency, turn, dwell, back, "
-              "pause): the reinforcement learner's 10 Hz steps are converted to events with it, "
-              f"{m['budget_rl']:,} steps = {m['budget_rl'] * FRAME_S / event_s:,.0f} events."]
-    lines += ["", _tuning(learners, tuning)]
+    levels = [round(100 * level) for level in m["levels"]]
+    lines += [f"{m['seeds']} seeds (`learners.yaml`, `figures/fig8.png`), each with its own caregivers "
+              f"(`learners.people: {learners['config']['learners']['people']}`): intervals are 95% over seeds, "
+              "so over people. The same held-out caregiver-led trials for every learner and checkpoint; "
+              f"chance {100 * m['chance']:.1f}%. Experience in her gaze events (a point is one) and in her "
+              f"time (a point {m['point_s_mean']:.1f} s, a passive event {m['gaze_event_s_mean']:.1f} s, a "
+              "reinforcement step 0.1 s, each measured). Where a curve reaches a level: per seed, log-linear "
+              "between checkpoints; geometric mean and 95% interval over the seeds that reached it (k/n).", ""]
+    for setting, title in SETTINGS:
+        lines += [f"**{title}.**", "",
+                  "| learner | accuracy at its budget | "
+                  + " | ".join(f"events to {level}%" for level in levels) + " | area under the curve |",
+                  "|---|---|" + "---|" * len(levels) + "---|"]
+        for name, label in NAMES:
+            key = f"{name}_{setting}"
+            if f"budget_{key}" not in m:
+                continue
+            unit = "points" if name == "active" else "events"
+            lines.append(f"| {label} | {_interval(m[f'final_accuracy_{key}'], 100, 1)}% after "
+                         f"{m[f'budget_{key}']:,} {'steps' if name == 'rl' else unit} | "
+                         + " | ".join(_reached(m[f"events_to_{level}_{key}"], unit) for level in levels)
+                         + f" | {100 * m[f'auc_{key}']:.1f}% |")
+        lines.append("")
+    lines += ["**The factor**: how many times the active learner's experience a baseline needs for the same "
+              "accuracy, per seed (geometric mean [95%], seeds where both reached it / where the active did). "
+              "\"More than\": a baseline did not reach it on some seed, and its budget stands in. "
+              "The paper says \"a factor of at least 50\" (sec. V, from the literature's numbers).", "",
+              "| setting | baseline | level | in her gaze events | in her time |", "|---|---|---|---|---|"]
+    for setting, _ in SETTINGS:
+        for baseline in ("passive", "rl"):
+            for level in levels:
+                lines.append(f"| {setting} | {baseline} | {level}% | "
+                             f"{_factor(m[f'factor_events_{level}_{baseline}_{setting}'])} | "
+                             f"{_factor(m[f'factor_time_{level}_{baseline}_{setting}'])} |")
+    lines += ["", _control(m, levels), "", _receives(learners["config"], tuning), "", _tuning(learners, tuning)]
     return "\n".join(lines)
 
 
-def _factor(m: dict, event_s: float, paper: dict) -> str:
-    active = m["samples_to_80_active"]
-    babbling = m["babbling_samples"]
-    said = "the paper says \"a factor of at least 50\" (sec. V, from the literature's numbers)"
-    if active is None:
-        return (f"**The factor.** The active learner does not reach 80% within its {m['budget_active']} "
-                f"points, so no factor is measured; {said}.")
-    parts = [f"**The factor.** The active learner reaches 80% after {active:.0f} points "
-             f"({active + babbling:.0f} with the {babbling} babbling samples the paper counts)."]
-    passive = m["samples_to_80_passive"]
-    if passive is None:
-        budget = m["budget_passive"]
-        parts.append(f"The passive learner does not reach 80% within {budget:,} events: the factor is more "
-                     f"than {budget // active:,.0f} ({budget // (active + babbling):,.0f} counting babbling).")
-    else:
-        parts.append(f"The passive learner needs {passive:,.0f} events: a factor of "
-                     f"{m['passive_to_active_ratio_80']:,.0f} "
-                     f"({m['passive_to_active_ratio_80_with_babbling']:,.0f} counting babbling).")
-    steps = m["steps_to_80_rl"]
-    if steps is None:
-        events = m["budget_rl"] * FRAME_S / event_s
-        ratio = math.floor(10 * events / active) / 10  # "more than": rounded down
-        parts.append(f"The reinforcement learner does not reach 80% within {m['budget_rl']:,} steps "
-                     f"({events:,.0f} of her gaze events): the factor is more than {ratio:,.1f} in events, "
-                     f"{m['budget_rl'] // active:,.0f} in steps per point.")
-    else:
-        events = steps * FRAME_S / event_s
-        parts.append(f"The reinforcement learner needs {steps:,.0f} steps, {events:,.0f} of her gaze events: "
-                     f"a factor of {events / active:,.1f} in events, {steps / active:,.0f} in steps per point.")
-    parts.append(f"Beside this, {said}.")
-    return " ".join(parts)
+def _control(m: dict, levels: list[int]) -> str:
+    rows = ["**Where the gain comes from** (`figures/fig8_control.png`, mixed): each learner on each kind of "
+            "data, the first n samples, trained offline (the RBFN with its CV; the passive learner's network "
+            "to convergence). Gaze-following labels are the (her pose, the toy at Nico's fovea) pairs the "
+            "passive learner learns from, toys placed anew: early on, the toy its visual attention picked.", "",
+            f"| learner | data | accuracy at {m['budget_active_mixed']} samples | "
+            + " | ".join(f"samples to {level}%" for level in levels) + " |",
+            "|---|---|---|" + "---|" * len(levels)]
+    for name, learner, data in CONTROLS:
+        rows.append(f"| {learner} | {data} | {_interval(m[f'control_final_accuracy_{name}'], 100, 1)}% | "
+                    + " | ".join(_reached(m[f"control_samples_to_{level}_{name}"], "samples")
+                                 for level in levels) + " |")
+    return "\n".join(rows)
+
+
+def _receives(config: dict, tuning: dict | None) -> str:
+    settings = config["learners"]
+    budgets = {"active": f"{settings['active_checkpoints'][-1]:,} points mixed, "
+                         f"{settings['active_same_checkpoints'][-1]:,} per caregiver same",
+               "passive": f"{settings['passive_checkpoints'][-1]:,} events mixed, "
+                          f"{settings['passive_same_checkpoints'][-1]:,} per caregiver same",
+               "rl": f"{settings['reinforcement_checkpoints'][-1]:,} steps mixed, "
+                     f"{settings['reinforcement_same_checkpoints'][-1]:,} per caregiver same"}
+    rows = ["**What each learner receives.**", "",
+            "| learner | inputs (all from Nico's perception) | updates | budget | tuning candidates | "
+            "tuning objective |", "|---|---|---|---|---|---|"]
+    for name, tuned in (("active", "active"), ("passive", "passive"), ("rl", "reinforcement")):
+        if tuning is None:
+            candidates, objective = "not tuned in this run", "-"
+        else:
+            t = tuning["metrics"]
+            candidates = (f"{len(t[f'candidates_{tuned}'])} ({len(t[f'tuned_{tuned}'])} dimensions: "
+                          f"{', '.join(t[f'tuned_{tuned}'])})")
+            objective = f"{t['objective']}, seeds {t['seeds']}"
+        inputs, updates = RECEIVES[name]
+        rows.append(f"| {name} | {inputs} | {updates} | {budgets[name]} | {candidates} | {objective} |")
+    return "\n".join(rows)
 
 
 def _tuning(learners: dict, tuning: dict | None) -> str:
     if tuning is None:
-        return ("**The race's fairness.** No `learners_tuning.yaml` in this run: the learners ran with the "
-                "parameters of the config (`jattn tune-learners` gives every learner the same search).")
+        return ("**Tuning.** No `learners_tuning.yaml` in this run: the learners ran with the parameters of "
+                "the config (`jattn tune-learners` gives every learner the same search).")
     t = tuning["metrics"]
     used = learners["config"]["learners"]
-    same = all(used[key] == t[f"best_{key}"] for key in TUNED)
+    rows = [f"**Tuning** (`jattn tune-learners`, a Sobol design of {t['candidates_per_dimension']} or more "
+            f"candidates per dimension after the module's defaults, on seeds {t['seeds']}: their own people, "
+            f"none reported above; {t['setting']} setting; objective: {t['objective']}). A winner within "
+            f"{100 * t['edge']:.0f}% of its range's end is flagged.", "",
+            "| learner | parameter | range | winner | on the edge |", "|---|---|---|---|---|"]
+    for key in TUNED:
+        best = t[f"best_{key}"]
+        for parameter, (scale, low, high) in t[f"tuned_{key}"].items():
+            winner = best.get(parameter, "module default")
+            edge = "**yes**" if parameter in t[f"best_on_edge_{key}"] else "no"
+            rows.append(f"| {key} | {parameter} | {low:g}-{high:g} ({scale}) | {winner} | {edge} |")
     scores = "; ".join(f"{key} {100 * t[f'score_default_{key}']:.1f}% -> "
                        f"{100 * t[f'score_best_{key}']:.1f}% (candidate {t[f'best_candidate_{key}']})"
                        for key in TUNED)
+    same = all(used[key] == t[f"best_{key}"] for key in TUNED)
     verdict = ("The comparison ran with the search's winners." if same else
                "**The comparison's parameters differ from the search's winners** (`learners.*` in the config).")
-    return (f"**The race's fairness.** Every parameter not in a learner's sources was chosen by the same "
-            f"search (`jattn tune-learners`): {t['candidates']} candidates per learner (the first its "
-            f"module's hand-set defaults, the rest drawn at random), scored on seeds {t['seeds']} -- never "
-            f"used for the curves above -- by the {t['objective']}. Default -> best: {scores}. {verdict}")
+    return "\n".join(rows + ["", f"Objective, module defaults -> winner: {scores}. {verdict}"])

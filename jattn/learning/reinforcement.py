@@ -69,7 +69,11 @@ class ReinforcementParameters:
     # The learner. Triesch et al. 2006: TD learning with softmax action selection (SARSA, as we
     # read it); the numbers are not in the source (full text not checked), chosen here.
     algorithm: Literal["sarsa", "q_learning"] = "sarsa"
-    learning_rate: float = 0.1  # not in the source
+    learning_rate: float = 0.1  # the first visit's step; not in the source
+    # The step of Q(s, a) decays with its visits n(s, a): learning_rate / (1 + n / rate_decay_visits),
+    # a Robbins-Monro schedule, so that the table settles instead of following the last few
+    # events (a constant step forgets: its curve falls again); not in the source.
+    rate_decay_visits: float = 1000.0
     discount: float = 0.8  # per frame: a horizon of ~5 frames, enough for "look at her, then
     # follow" to pay back the look; not in the source
     temperature: float = 0.1  # softmax, reward units: a learned 0.3 lead is ~20:1 odds; not in the source
@@ -95,6 +99,8 @@ class ReinforcementParameters:
             raise ValueError(f"algorithm must be 'sarsa' or 'q_learning', not {self.algorithm!r}")
         if not 0 < self.learning_rate <= 1 or not 0 <= self.discount < 1 or self.temperature <= 0:
             raise ValueError("need 0 < learning_rate <= 1, 0 <= discount < 1, temperature > 0")
+        if not self.rate_decay_visits > 0:
+            raise ValueError(f"rate_decay_visits must be > 0, got {self.rate_decay_visits}")
         if self.yaw_bins < 1 or self.pitch_bins < 1 or self.pose_margin_deg < 0:
             raise ValueError("need yaw_bins >= 1, pitch_bins >= 1, pose_margin_deg >= 0")
         if self.habituation_time_steps < 1 or self.recovery_time_steps < 1:
@@ -143,6 +149,7 @@ class GazeFollowingAgent:
         self.states = grid + 2 + self.toys
         self.actions = TOY_ACTION_OFFSET + self.toys
         self.q = np.full((self.states, self.actions), parameters.initial_q)
+        self.visits = np.zeros((self.states, self.actions), dtype=np.int64)  # updates of each Q(s, a)
         # The action that would repeat the current target, per state (masked in the softmax).
         self._repeat = [LOOK_AT_HER] * self._first_toy_state + [TOY_ACTION_OFFSET + k for k in range(self.toys)]
         self._rng = rng
@@ -205,7 +212,8 @@ class GazeFollowingAgent:
 
     def learn(self, state: int, action: int, reward: float, next_state: int, next_action: int) -> None:
         """One TD update of Q(state, action) towards reward + discount * (SARSA: Q of the next
-        action taken; Q-learning: the best allowed next action)."""
+        action taken; Q-learning: the best allowed next action), its step decayed with the
+        pair's visits."""
         if self.parameters.algorithm == "sarsa":
             following = self.q[next_state, next_action]
         else:
@@ -213,7 +221,10 @@ class GazeFollowingAgent:
             row[self._repeat[next_state]] = -math.inf
             following = max(row)
         error = reward + self.parameters.discount * following - self.q[state, action]
-        self.q[state, action] += self.parameters.learning_rate * error
+        visits = self.visits[state, action]
+        rate = self.parameters.learning_rate / (1.0 + visits / self.parameters.rate_decay_visits)
+        self.q[state, action] += rate * error
+        self.visits[state, action] = visits + 1
         self.steps += 1
 
     def target_of(self, action: int, looking_at: int) -> int:
@@ -296,56 +307,75 @@ class SyntheticCaregiver:
         return self.poses[self.attended], self.attended, self.interesting
 
 
-def run(agent: GazeFollowingAgent, stream: CaregiverStream, steps: int, rng: np.random.Generator,
-        habituation: Habituation | None = None) -> dict:
-    """``steps`` frames of interaction, learning as it goes; returns counters.
+class Interaction:
+    """Nico and one caregiver, frame by frame, learning as it goes: ``advance(steps)`` resumes
+    where the last call stopped (what Nico looks at, its pending action, habituation), so that
+    splitting a session at a checkpoint does not change it.
 
     Nico starts looking at her. Each frame: the action chosen last frame takes effect (one
     frame per saccade), the caregiver steps, Nico is rewarded for what it now sees and
-    learns. ``habituation`` (K toys then her face) carries over between calls when given;
-    ``rng`` drives the caregiver only.
+    learns. ``habituation`` (K toys then her face): a fresh one unless given; ``rng`` drives
+    the caregiver only.
+    """
+
+    def __init__(self, agent: GazeFollowingAgent, stream: CaregiverStream, rng: np.random.Generator,
+                 habituation: Habituation | None = None):
+        parameters = agent.parameters
+        self.agent, self.stream, self.rng = agent, stream, rng
+        self.habituation = habituation or Habituation(agent.toys + 1, parameters.habituation_time_steps,
+                                                      parameters.recovery_time_steps)
+        self.looking_at = LOOKING_AT_HER
+        pose, self.attended, _ = stream.step(rng)
+        self.state = agent.state_of(pose, self.looking_at)
+        self.action = agent.act(self.state)
+
+    def advance(self, steps: int) -> dict:
+        """``steps`` more frames; their counters (as ``run`` returns them)."""
+        agent, stream, rng, habituation = self.agent, self.stream, self.rng, self.habituation
+        parameters, face = agent.parameters, agent.toys  # her face's index in ``habituation``
+        looking_at, attended, state, action = self.looking_at, self.attended, self.state, self.action
+        reward_total = 0.0
+        at_her = at_interesting = shifts = followed = 0
+        for _ in range(steps):
+            target = agent.target_of(action, looking_at)
+            if looking_at == LOOKING_AT_HER and target != LOOKING_AT_HER:
+                shifts += 1
+                followed += target == attended  # her gaze as it was when Nico left her face
+            looking_at = target
+            pose, attended, interesting = stream.step(rng)
+            if looking_at == LOOKING_AT_HER:
+                at_her += 1
+                reward = parameters.reward_face * habituation.look(face)
+                next_state = agent.state_of(pose, looking_at)
+            else:
+                interest = looking_at == interesting
+                at_interesting += interest
+                full = parameters.reward_interesting_toy if interest else parameters.reward_other_toy
+                reward = full * habituation.look(looking_at)
+                next_state = agent.state_of(None, looking_at)
+            next_action = agent.act(next_state)
+            agent.learn(state, action, reward, next_state, next_action)
+            reward_total += reward
+            state, action = next_state, next_action
+        self.looking_at, self.attended, self.state, self.action = looking_at, attended, state, action
+        return {
+            "steps": steps,
+            "reward_total": reward_total,
+            "reward_mean": reward_total / steps if steps else math.nan,
+            "share_looking_at_her": at_her / steps if steps else math.nan,
+            "share_looking_at_interesting": at_interesting / steps if steps else math.nan,
+            "shifts_her_to_toy": shifts,
+            "share_followed": followed / shifts if shifts else math.nan,
+        }
+
+
+def run(agent: GazeFollowingAgent, stream: CaregiverStream, steps: int, rng: np.random.Generator,
+        habituation: Habituation | None = None) -> dict:
+    """``steps`` frames of interaction from a fresh start (``Interaction``), learning as it goes;
+    returns counters.
 
     Counters: ``steps``; ``reward_total``, ``reward_mean``; ``share_looking_at_her``,
     ``share_looking_at_interesting`` (of frames); ``shifts_her_to_toy`` (saccades from her
     face to a toy) and ``share_followed`` (of those, to the toy she looked at).
     """
-    parameters, toys = agent.parameters, agent.toys
-    if habituation is None:
-        habituation = Habituation(toys + 1, parameters.habituation_time_steps, parameters.recovery_time_steps)
-    face = toys  # her face's index in ``habituation``
-    looking_at = LOOKING_AT_HER
-    pose, attended, interesting = stream.step(rng)
-    state = agent.state_of(pose, looking_at)
-    action = agent.act(state)
-    reward_total = 0.0
-    at_her = at_interesting = shifts = followed = 0
-    for _ in range(steps):
-        target = agent.target_of(action, looking_at)
-        if looking_at == LOOKING_AT_HER and target != LOOKING_AT_HER:
-            shifts += 1
-            followed += target == attended  # her gaze as it was when Nico left her face
-        looking_at = target
-        pose, attended, interesting = stream.step(rng)
-        if looking_at == LOOKING_AT_HER:
-            at_her += 1
-            reward = parameters.reward_face * habituation.look(face)
-            next_state = agent.state_of(pose, looking_at)
-        else:
-            interest = looking_at == interesting
-            at_interesting += interest
-            full = parameters.reward_interesting_toy if interest else parameters.reward_other_toy
-            reward = full * habituation.look(looking_at)
-            next_state = agent.state_of(None, looking_at)
-        next_action = agent.act(next_state)
-        agent.learn(state, action, reward, next_state, next_action)
-        reward_total += reward
-        state, action = next_state, next_action
-    return {
-        "steps": steps,
-        "reward_total": reward_total,
-        "reward_mean": reward_total / steps if steps else math.nan,
-        "share_looking_at_her": at_her / steps if steps else math.nan,
-        "share_looking_at_interesting": at_interesting / steps if steps else math.nan,
-        "shifts_her_to_toy": shifts,
-        "share_followed": followed / shifts if shifts else math.nan,
-    }
+    return Interaction(agent, stream, rng, habituation).advance(steps)

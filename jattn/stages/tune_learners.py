@@ -3,75 +3,102 @@
 The comparison (``compare-learners``) is a race, and a race is fair only if every runner had the
 same chance to prepare. Every learner gets the same search:
 
-- ``tuning.candidates`` parameter settings: the first its module's defaults (set by hand while
-  writing it), the rest drawn at random from ``SPACE`` below (log-uniform for rates and scales,
-  uniform otherwise) -- only parameters marked "not in the source" in its module;
-- each scored on the same ``tuning.seeds``, never used for the reported curves (``learners.seeds``;
-  an overlap is refused), on the world and test ``compare-learners`` builds for a seed, at the
+- the tuned parameters of ``SPACE`` below (only parameters marked "not in the source" in its
+  module; the others keep the module's values): its module's defaults first, then a scrambled
+  Sobol design of at least ``tuning.candidates_per_dimension`` candidates per tuned dimension
+  (rounded up to a power of two, Sobol's balance), log-scaled for rates and scales;
+- each scored on the same ``tuning.seeds`` -- each seed its own caregivers drawn from the
+  population, never a seed of the reported curves (``learners.seeds``; an overlap is refused) --
+  on the world and test ``compare-learners`` builds for a seed, in the mixed setting, at the
   comparison's own checkpoints and budgets;
-- by one objective: the mean accuracy over the learner's checkpoints (with checkpoints spaced
-  evenly in log experience, the area under its learning curve: learning fast counts, not only
-  the end), averaged over the seeds.
+- by one objective, the one the report gives beside the levels: the area under the learning
+  curve over log experience (``evaluation/experience.area_under_curve``: the mean accuracy over
+  log10 of experience), averaged over the seeds.
 
-The passive learner is tuned in Nagai's condition (toys placed anew every event); the fixed-table
-run uses the same values. The winners are metrics (``best``); they enter the comparison when
-copied into ``learners.active`` / ``learners.passive`` / ``learners.reinforcement`` (the default
-config holds this search's). The search does not read those overrides: it starts from the
-modules' defaults, so it gives the same answer whatever the config currently holds.
+A winner within ``EDGE`` of a range's end (in the range's own scale) is flagged: the range should
+have been wider. The passive learner is tuned in Nagai's condition (toys placed anew every
+event); the fixed-table run uses the same values. The winners are metrics (``best``); they enter
+the comparison when copied into ``learners.active`` / ``learners.passive`` /
+``learners.reinforcement`` (the default config holds this search's). The search does not read
+those overrides: it starts from the modules' defaults, so it gives the same answer whatever the
+config currently holds.
 """
 
 from __future__ import annotations
 
+import math
+import warnings
+
 import numpy as np
 from joblib import Parallel, delayed
+from scipy.stats import qmc
 
 from jattn.artifacts import Artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
-from jattn.core.seeding import generator
 from jattn.evaluation import learner_race as race
+from jattn.evaluation.experience import area_under_curve
 
-SCHEMA = "jattn.learners_tuning/1"
+SCHEMA = "jattn.learners_tuning/2"
 LEARNERS = ("active", "passive", "reinforcement")
+EDGE = 0.05  # a winner this close to a range's end (share of the range, in its scale) is flagged
 # Per learner: parameter -> (scale, low, high). Every one is "not in the source" in its module.
 SPACE: dict[str, dict[str, tuple[str, float, float]]] = {
-    "active": {"spread_scale": ("log", 0.5, 2.0), "goal_scale": ("log", 0.3, 3.0)},
-    "passive": {"learning_rate": ("log", 0.02, 0.5), "hidden_units": ("int", 4, 32),
-                "input_gain": ("log", 1.0, 16.0), "gate_midpoint_events": ("log", 2e3, 5e4),
-                "gate_width_events": ("log", 1e3, 2e4), "capture_deg": ("linear", 5.0, 20.0)},
-    "reinforcement": {"learning_rate": ("log", 0.02, 0.5), "discount": ("linear", 0.5, 0.95),
-                      "temperature": ("log", 0.02, 0.5), "yaw_bins": ("int", 4, 20),
-                      "pitch_bins": ("int", 4, 20), "reward_face": ("log", 0.05, 0.5),
-                      "habituation_time_steps": ("log", 3.0, 30.0),
-                      "recovery_time_steps": ("log", 30.0, 300.0)},
+    "active": {"spread_scale": ("log", 0.25, 4.0), "goal_scale": ("log", 0.1, 10.0)},
+    "passive": {"learning_rate": ("log", 0.03, 3.0), "rate_decay_updates": ("log", 3e3, 3e5),
+                "capture_deg": ("linear", 4.0, 30.0), "gate_midpoint_events": ("log", 1e3, 1e5)},
+    "reinforcement": {"learning_rate": ("log", 0.01, 1.0), "rate_decay_visits": ("log", 30.0, 3e4),
+                      "temperature": ("log", 0.01, 1.0), "discount": ("linear", 0.3, 0.97)},
 }
 
 
-def candidates(learner: str, count: int, seed: int) -> list[dict[str, float]]:
-    """``count`` settings: {} (the module's defaults), then random draws from ``SPACE``."""
-    rng = generator(seed, f"tune-learners/{learner}")
-    drawn: list[dict[str, float]] = [{}]
-    for _ in range(count - 1):
-        setting = {}
-        for name, (scale, low, high) in SPACE[learner].items():
-            if scale == "int":
-                setting[name] = int(rng.integers(low, high + 1))
-                continue
-            value = np.exp(rng.uniform(np.log(low), np.log(high))) if scale == "log" else rng.uniform(low, high)
-            setting[name] = float(f"{value:.3g}")  # what a config would hold: the values scored
-        drawn.append(setting)
-    return drawn
+def design_size(learner: str, per_dimension: int) -> int:
+    """Sobol points for a learner: at least ``per_dimension`` per tuned dimension, a power of two."""
+    return 2 ** math.ceil(math.log2(per_dimension * len(SPACE[learner])))
+
+
+def _value(scale: str, low: float, high: float, share: float) -> float:
+    if scale == "log":
+        value = math.exp(math.log(low) + share * (math.log(high) - math.log(low)))
+    else:
+        value = low + share * (high - low)
+    return float(f"{value:.3g}")  # what a config would hold: the values scored
+
+
+def candidates(learner: str, per_dimension: int, seed: int) -> list[dict[str, float]]:
+    """{} (the module's defaults), then a scrambled Sobol design over ``SPACE[learner]``."""
+    space = SPACE[learner]
+    sobol = qmc.Sobol(len(space), scramble=True, seed=np.random.default_rng([seed, len(space)]))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # a power of two: balanced
+        points = sobol.random(design_size(learner, per_dimension))
+    return [{}] + [{name: _value(*bounds, share)
+                    for (name, bounds), share in zip(space.items(), point, strict=True)} for point in points]
+
+
+def on_edge(learner: str, setting: dict[str, float]) -> list[str]:
+    """The tuned parameters of ``setting`` within ``EDGE`` of their range's end."""
+    flagged = []
+    for name, value in setting.items():
+        scale, low, high = SPACE[learner][name]
+        if scale == "log":
+            value, low, high = math.log(value), math.log(low), math.log(high)
+        share = (value - low) / (high - low)
+        if share < EDGE or share > 1 - EDGE:
+            flagged.append(name)
+    return flagged
 
 
 def curve(learner: str, config: Config, world: race.World, setting: dict) -> list[float]:
-    """The learner's accuracy at each of its checkpoints with ``setting`` over its defaults."""
+    """The learner's mixed-setting accuracy at each of its checkpoints with ``setting`` over its
+    defaults."""
     chosen = race.make(learner, setting, config, f"tuning candidate {setting}")
     if learner == "active":
-        return race.active_curve(config, world, chosen)
+        return race.active_curve(config, world, chosen, "mixed")
     if learner == "passive":
-        return race.passive_curve(config, world, chosen, "moving")
-    return race.reinforcement_curve(config, world, chosen)[0]
+        return race.passive_curve(config, world, chosen, "moving", "mixed")
+    return race.reinforcement_curve(config, world, chosen, "mixed")[0]
 
 
 def run(config: Config, reach_model: Artifact, jobs: int = 1, progress: Progress = no_progress
@@ -81,9 +108,9 @@ def run(config: Config, reach_model: Artifact, jobs: int = 1, progress: Progress
     if overlap:
         raise InputError(f"tuning.seeds and learners.seeds share {overlap}: tune on seeds the "
                          "comparison does not report")
-    drawn = {name: candidates(name, settings.candidates, settings.seeds[0]) for name in LEARNERS}
+    drawn = {name: candidates(name, settings.candidates_per_dimension, settings.seeds[0]) for name in LEARNERS}
     tasks = [(name, index, seed) for seed in settings.seeds for name in LEARNERS
-             for index in range(settings.candidates)]
+             for index in range(len(drawn[name]))]
     done = 0
 
     def tick() -> None:
@@ -102,18 +129,24 @@ def run(config: Config, reach_model: Artifact, jobs: int = 1, progress: Progress
         tick()
     found = dict(zip(tasks, results, strict=True))
     arrays: dict[str, np.ndarray] = {"seeds": np.array(settings.seeds)}
-    metrics: dict = {"candidates": settings.candidates, "seeds": list(settings.seeds),
-                     "objective": "mean accuracy over the learner's checkpoints, then over the seeds"}
+    metrics: dict = {"candidates_per_dimension": settings.candidates_per_dimension,
+                     "seeds": list(settings.seeds),
+                     "setting": "mixed", "edge": EDGE,
+                     "objective": "area under the learning curve over log experience (mean accuracy over "
+                                  "log10 of experience), averaged over the seeds"}
     for name in LEARNERS:
+        steps = race.checkpoints(config, {"reinforcement": "rl"}.get(name, name), "mixed")
         curves = np.array([[found[name, index, seed] for seed in settings.seeds]
-                           for index in range(settings.candidates)])  # (candidates, seeds, checkpoints)
-        scores = curves.mean(axis=(1, 2))
+                           for index in range(len(drawn[name]))])  # (candidates, seeds, checkpoints)
+        scores = area_under_curve(steps, curves).mean(axis=1)
         best = int(np.argmax(scores))  # the first of equals: the defaults win a tie
         arrays[f"curves_{name}"] = curves
         arrays[f"scores_{name}"] = scores
+        metrics[f"tuned_{name}"] = {key: list(bounds) for key, bounds in SPACE[name].items()}
         metrics[f"score_default_{name}"] = float(scores[0])
         metrics[f"score_best_{name}"] = float(scores[best])
         metrics[f"best_candidate_{name}"] = best
         metrics[f"best_{name}"] = drawn[name][best]
+        metrics[f"best_on_edge_{name}"] = on_edge(name, drawn[name][best])
         metrics[f"candidates_{name}"] = drawn[name]
     return arrays, metrics

@@ -22,3 +22,33 @@ def test_the_t_interval_is_over_the_first_axis_and_collapses_for_one_row():
     assert low[1] == high[1] == 1.0
     one = t_interval(values[:1])
     assert np.array_equal(one[1], one[0]) and np.array_equal(one[2], one[0])
+
+
+def test_each_seed_is_read_on_its_own_axis_and_a_seed_that_never_reaches_is_nan():
+    from jattn.evaluation.intervals import crossings
+
+    curves = np.array([[0.2, 0.8], [0.2, 0.4]])
+    axes = np.array([[10, 1000], [20, 2000]])
+    found = crossings(axes, curves, 0.5)
+    assert found[0] == pytest.approx(100.0) and np.isnan(found[1])
+    assert crossings(np.array([10, 1000]), curves, 0.5)[0] == pytest.approx(100.0)
+
+
+def test_counts_and_factors_are_summarised_on_the_log_scale():
+    from jattn.evaluation.intervals import geometric_interval
+
+    summary = geometric_interval(np.array([10.0, 1000.0]))
+    assert summary["mean"] == pytest.approx(100.0)
+    half = t.ppf(0.975, 1) * np.std(np.log([10.0, 1000.0]), ddof=1) / np.sqrt(2)
+    assert summary["low"] == pytest.approx(100 * np.exp(-half))
+    assert geometric_interval(np.array([]))["mean"] is None
+
+
+def test_a_factor_is_a_lower_bound_where_only_the_baseline_falls_short_and_absent_where_the_active_does():
+    from jattn.evaluation.intervals import factor_summary
+
+    record = factor_summary(np.array([1000.0, np.nan, 500.0]), np.array([10.0, 20.0, np.nan]), 4000.0)
+    assert record["per_seed"] == [100.0, 200.0, None]
+    assert record["more_than"] and record["seeds_reached"] == 1 and record["active_seeds_reached"] == 2
+    assert record["mean"] == pytest.approx(np.sqrt(100.0 * 200.0))
+    assert not factor_summary(np.array([30.0]), np.array([10.0]), 100.0)["more_than"]

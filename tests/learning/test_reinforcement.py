@@ -177,3 +177,46 @@ def test_a_lost_pose_names_no_toy_and_states_are_what_the_module_says():
     states = [agent.state_of(pose, LOOKING_AT_HER) for pose in AT_TOYS]
     assert len(set(states)) == len(TOYS)  # each toy's pose in its own bin
     np.testing.assert_array_equal(agent.pose_states(AT_TOYS), states)
+
+
+def test_sarsa_and_q_learning_differ_where_the_next_action_is_not_the_best():
+    # From the same table, one update where the next action taken (stay, Q 0) is not the best
+    # allowed one (look at toy 0, Q 1): SARSA bootstraps from the action taken, Q-learning from
+    # the best.
+    updated = {}
+    for algorithm in ("sarsa", "q_learning"):
+        agent = _agent(0, algorithm=algorithm, learning_rate=0.5, discount=0.8)
+        state, next_state = agent.state_of(AT_TOYS[0], LOOKING_AT_HER), agent.state_of(None, 1)
+        agent.q[next_state, TOY_ACTION_OFFSET] = 1.0
+        agent.learn(state, LOOK_AT_HER, 0.0, next_state, STAY)
+        updated[algorithm] = agent.q[state, LOOK_AT_HER]
+    assert updated["sarsa"] == 0.0
+    assert updated["q_learning"] == pytest.approx(0.5 * 0.8 * 1.0)
+
+
+def test_the_step_decays_with_the_visits_of_its_pair():
+    agent = _agent(0, learning_rate=0.5, rate_decay_visits=2.0, discount=0.0)
+    state = agent.state_of(AT_TOYS[0], LOOKING_AT_HER)
+    steps = []
+    for _ in range(3):
+        before = agent.q[state, STAY]
+        agent.learn(state, STAY, 1.0, state, STAY)
+        steps.append((agent.q[state, STAY] - before) / (1.0 - before))  # the step taken toward 1
+    np.testing.assert_allclose(steps, [0.5, 0.5 / 1.5, 0.5 / 2.0])
+    assert agent.visits[state, STAY] == 3 and agent.visits.sum() == 3
+    with pytest.raises(ValueError, match="rate_decay_visits"):
+        ReinforcementParameters(rate_decay_visits=0)
+
+
+def test_an_interaction_split_in_parts_is_the_interaction_in_one_go():
+    from jattn.learning.reinforcement import Interaction
+
+    tables = []
+    for parts in ([700], [100, 250, 350]):
+        agent = _agent(3)
+        interaction = Interaction(agent, SyntheticCaregiver(HEAD, TOYS, p_valid=0.8, dwell_time_steps=20),
+                                  np.random.default_rng(3))
+        for steps in parts:
+            interaction.advance(steps)
+        tables.append(agent.q)
+    assert np.array_equal(tables[0], tables[1])

@@ -1,4 +1,5 @@
-"""compare-learners at ci size: the three learners' curves on one world, and bad parameters refused."""
+"""compare-learners at ci size: the three learners' curves in both settings, the 2x2 control, the
+units of the factors, the equal search, and bad parameters refused."""
 
 import shutil
 
@@ -6,27 +7,39 @@ import numpy as np
 
 from jattn.artifacts import load_artifact
 from jattn.cli import main
+from jattn.evaluation.experience import CONTROLS, LEARNERS, curves_of
 from jattn.figures import learners_report
 from jattn.stages import compare_learners, tune_learners
 from tests.stages.conftest import CI
 
 
-def test_the_learners_are_scored_on_the_same_trials_at_every_checkpoint(run_dir, monkeypatch):
+def test_every_curve_is_scored_on_the_same_trials_and_processes_do_not_change_bytes(run_dir, monkeypatch):
     monkeypatch.chdir(run_dir.parent.parent)
-    assert main(["compare-learners", *CI]) == 0
+    assert main(["compare-learners", *CI, "--jobs", "1"]) == 0
     result = load_artifact(run_dir, "learners", compare_learners.SCHEMA)
     arrays, metrics = result.arrays, result.metrics
-    assert arrays["accuracy_active"].shape == (2, 2)  # seeds x checkpoints (configs/ci.yaml)
-    assert arrays["accuracy_rl"].shape == (2, 2)
-    for name in compare_learners.LEARNERS:
-        accuracy = arrays[f"accuracy_{name}"]
-        assert np.all((accuracy >= 0) & (accuracy <= 1))
-        # Scores are shares of the same 5 x 20 test trials.
-        assert np.allclose(accuracy * 100, np.round(accuracy * 100))
-        assert metrics[f"final_accuracy_{name}"] == accuracy[:, -1].mean()
-    assert metrics["budget_active"] == 10 and metrics["budget_rl"] == 1000
+    for learner in LEARNERS:
+        for _, setting in curves_of(learner):
+            accuracy = arrays[f"accuracy_{learner}_{setting}"]
+            assert accuracy.shape == (2, 2)  # seeds x checkpoints (configs/ci.yaml)
+            assert np.all((accuracy >= 0) & (accuracy <= 1))
+            # Scores are shares of the same 2 caregivers x 20 test trials.
+            assert np.allclose(accuracy * 40, np.round(accuracy * 40))
+            assert metrics[f"final_accuracy_{learner}_{setting}"]["mean"] == accuracy[:, -1].mean()
+    for name in CONTROLS:
+        assert arrays[f"control_{name}"].shape == (2, 2)
+    assert metrics["budget_active_mixed"] == 10 and metrics["budget_rl_same"] == 500
     assert 2 < metrics["gaze_event_s_mean"] < 10  # latency + turn + dwell + back + pause
+    assert 5 < metrics["point_s_mean"] < 20
+    for unit in ("events", "time"):
+        for setting in ("same", "mixed"):
+            record = metrics[f"factor_{unit}_70_rl_{setting}"]
+            assert set(record) >= {"mean", "low", "high", "more_than", "seeds_reached", "per_seed"}
     assert (run_dir / "figures" / "fig8.png").read_bytes()[:4] == b"\x89PNG"
+    assert (run_dir / "figures" / "fig8_control.png").read_bytes()[:4] == b"\x89PNG"
+    one = (run_dir / "learners.npz").read_bytes()
+    assert main(["compare-learners", *CI, "--jobs", "2"]) == 0
+    assert (run_dir / "learners.npz").read_bytes() == one
 
 
 def test_an_unknown_learner_parameter_is_one_line(run_dir, monkeypatch, capsys):
@@ -38,16 +51,21 @@ def test_an_unknown_learner_parameter_is_one_line(run_dir, monkeypatch, capsys):
 
 def test_the_search_scores_every_learner_alike_and_its_defaults_reproduce_the_comparison(run_dir, monkeypatch):
     monkeypatch.chdir(run_dir.parent.parent)
-    assert main(["tune-learners", *CI]) == 0
+    assert main(["tune-learners", *CI, "--jobs", "2"]) == 0
     tuning = load_artifact(run_dir, "learners_tuning", tune_learners.SCHEMA)
     metrics = tuning.metrics
     for name in tune_learners.LEARNERS:
         curves = tuning.arrays[f"curves_{name}"]
-        assert curves.shape[:2] == (2, 1)  # configs/ci.yaml: 2 candidates, seed 1000
+        # configs/ci.yaml: one candidate per dimension (a power of two), after the defaults; seed 1000
+        assert curves.shape[:2] == (1 + tune_learners.design_size(name, 1), 1)
         assert metrics[f"candidates_{name}"][0] == {}  # the module's defaults come first
         assert set(metrics[f"candidates_{name}"][1]) == set(tune_learners.SPACE[name])
         assert metrics[f"score_best_{name}"] == tuning.arrays[f"scores_{name}"].max()
         assert metrics[f"best_{name}"] == metrics[f"candidates_{name}"][metrics[f"best_candidate_{name}"]]
+        assert set(metrics[f"best_on_edge_{name}"]) <= set(tune_learners.SPACE[name])
+    two = (run_dir / "learners_tuning.npz").read_bytes()
+    assert main(["tune-learners", *CI, "--jobs", "1"]) == 0
+    assert (run_dir / "learners_tuning.npz").read_bytes() == two
     # The comparison on the tuning seed with the modules' defaults gives candidate 0's curves:
     # one world, one code path.
     defaults = [f"learners.{name}={{}}" for name in tune_learners.LEARNERS]
@@ -57,9 +75,20 @@ def test_the_search_scores_every_learner_alike_and_its_defaults_reproduce_the_co
     assert main(["compare-learners", *CI, "--run", "on-1000", "--set", "learners.seeds=[1000]",
                  *[item for setting in defaults for item in ("--set", setting)]]) == 0
     compared = load_artifact(run_dir.parent / "on-1000", "learners", compare_learners.SCHEMA).arrays
-    assert np.array_equal(compared["accuracy_active"][0], tuning.arrays["curves_active"][0, 0])
-    assert np.array_equal(compared["accuracy_passive"][0], tuning.arrays["curves_passive"][0, 0])
-    assert np.array_equal(compared["accuracy_rl"][0], tuning.arrays["curves_reinforcement"][0, 0])
+    assert np.array_equal(compared["accuracy_active_mixed"][0], tuning.arrays["curves_active"][0, 0])
+    assert np.array_equal(compared["accuracy_passive_mixed"][0], tuning.arrays["curves_passive"][0, 0])
+    assert np.array_equal(compared["accuracy_rl_mixed"][0], tuning.arrays["curves_reinforcement"][0, 0])
+
+
+def test_a_winner_at_the_end_of_its_range_is_flagged():
+    low, high = tune_learners.SPACE["passive"]["capture_deg"][1:]
+    assert tune_learners.on_edge("passive", {"capture_deg": low}) == ["capture_deg"]
+    assert tune_learners.on_edge("passive", {"capture_deg": (low + high) / 2}) == []
+    rates = tune_learners.SPACE["passive"]["learning_rate"]
+    assert tune_learners.on_edge("passive", {"learning_rate": rates[2] * 0.99}) == ["learning_rate"]
+    assert tune_learners.on_edge("passive", {"learning_rate": np.sqrt(rates[1] * rates[2])}) == []
+    design = tune_learners.candidates("reinforcement", 8, 1000)
+    assert len(design) == 1 + 32 and design == tune_learners.candidates("reinforcement", 8, 1000)
 
 
 def test_tuning_on_a_reported_seed_is_refused(run_dir, monkeypatch, capsys):
@@ -69,26 +98,63 @@ def test_tuning_on_a_reported_seed_is_refused(run_dir, monkeypatch, capsys):
     assert len(err) == 1 and err[0].startswith("error: tuning.seeds and learners.seeds share [1]")
 
 
-def test_the_report_states_the_factor_and_whether_the_race_ran_with_the_search_winners():
-    metrics = {"seeds": 5, "chance": 1 / 6, "gaze_event_s_mean": 5.0, "babbling_samples": 120,
-               "budget_active": 500, "budget_passive": 100_000, "budget_passive_fixed": 100_000,
-               "budget_rl": 100_000, "samples_to_80_active": 200.0, "samples_to_90_active": None,
-               "samples_to_80_passive": None, "samples_to_90_passive": None,
-               "samples_to_80_passive_fixed": None, "samples_to_90_passive_fixed": None,
-               "steps_to_80_rl": 50_000.0, "steps_to_90_rl": None, "final_accuracy_active": 0.85,
-               "final_accuracy_passive": 0.5, "final_accuracy_passive_fixed": 0.17, "final_accuracy_rl": 0.82}
-    learners = {"metrics": metrics, "config": {"learners": {"active": {}, "passive": {"learning_rate": 0.2},
-                                                            "reinforcement": {}}}}
-    tuning = {"metrics": {"candidates": 16, "seeds": [1000, 1001], "objective": "mean accuracy",
-                          **{f"{kind}_{name}": value for name in ("active", "passive", "reinforcement")
+def _synthetic() -> dict[str, np.ndarray]:
+    """Three seeds of curves with known crossings (log-linear between two checkpoints)."""
+    seeds = np.ones((3, 1))
+    arrays = {"seeds": np.arange(3), "point_s": np.full(3, 10.0), "gaze_event_s": np.full(3, 5.0)}
+    for setting in ("same", "mixed"):
+        arrays[f"checkpoints_active_{setting}"] = np.array([10, 100])
+        arrays[f"accuracy_active_{setting}"] = seeds * [0.5, 0.9]  # 60% at 10^1.25, 70% at 10^1.5
+        arrays[f"checkpoints_passive_{setting}"] = np.array([1000, 10_000])
+        arrays[f"accuracy_passive_{setting}"] = seeds * [0.5, 0.7]  # 60% at 10^3.5, never 80%
+        arrays[f"checkpoints_rl_{setting}"] = np.array([1000, 10_000])
+        arrays[f"rl_events_{setting}"] = seeds * [100, 1000]
+        arrays[f"accuracy_rl_{setting}"] = seeds * [0.6, 0.9]  # 60% at 100 events, 100 s
+    arrays["accuracy_passive_fixed_mixed"] = seeds * [0.17, 0.17]
+    for name in CONTROLS:
+        arrays[f"control_{name}"] = seeds * [0.3, 0.6]
+    return arrays
+
+
+def test_factors_are_per_seed_in_one_unit_at_a_time_and_bounds_say_more_than():
+    m = compare_learners._metrics(_synthetic(), (0.6, 0.7, 0.8), 6, 120)
+    active_60 = 10 ** 1.25
+    np.testing.assert_allclose(m["factor_events_60_passive_same"]["mean"], 10 ** 3.5 / active_60)
+    # In her time: a passive event lasts 5 s, a point 10 s.
+    np.testing.assert_allclose(m["factor_time_60_passive_same"]["mean"], 10 ** 3.5 * 5 / (active_60 * 10))
+    np.testing.assert_allclose(m["factor_events_60_rl_mixed"]["mean"], 100 / active_60)
+    np.testing.assert_allclose(m["factor_time_60_rl_mixed"]["mean"], 1000 * 0.1 / (active_60 * 10))
+    bound = m["factor_events_80_passive_same"]
+    assert bound["more_than"] and bound["seeds_reached"] == 0 and bound["active_seeds_reached"] == 3
+    np.testing.assert_allclose(bound["mean"], 10_000 / 10 ** 1.75)  # the budget stands in
+    assert m["events_to_80_passive_mixed"]["seeds_reached"] == 0
+    np.testing.assert_allclose(m["events_to_70_active_same"]["per_seed"], [10 ** 1.5] * 3)
+
+
+def test_the_report_gives_each_factor_with_its_unit_interval_and_seeds():
+    learners = {"metrics": compare_learners._metrics(_synthetic(), (0.6, 0.7, 0.8), 6, 120),
+                "config": {"learners": {"people": "population", "active": {},
+                                        "passive": {"learning_rate": 0.2}, "reinforcement": {},
+                                        "active_checkpoints": [10, 100], "active_same_checkpoints": [10, 100],
+                                        "passive_checkpoints": [1000, 10000],
+                                        "passive_same_checkpoints": [1000, 10000],
+                                        "reinforcement_checkpoints": [1000, 10000],
+                                        "reinforcement_same_checkpoints": [1000, 10000]}}}
+    tuned = {name: {key: list(bounds) for key, bounds in tune_learners.SPACE[name].items()}
+             for name in tune_learners.LEARNERS}
+    tuning = {"metrics": {"candidates_per_dimension": 8, "seeds": [1000, 1001], "setting": "mixed",
+                          "edge": 0.05, "objective": "area under the curve",
+                          **{f"{kind}_{name}": value for name in tune_learners.LEARNERS
                              for kind, value in (("score_default", 0.5), ("score_best", 0.6),
-                                                 ("best_candidate", 3))},
+                                                 ("best_candidate", 3), ("best_on_edge", []),
+                                                 ("candidates", [{}] * 17), ("tuned", tuned[name]))},
                           "best_active": {}, "best_passive": {"learning_rate": 0.2}, "best_reinforcement": {}}}
+    tuning["metrics"]["best_on_edge_passive"] = ["learning_rate"]
     text = learners_report.section(learners, tuning, {})
-    assert ("| active: Nico points (the paper) | 200 points | not within 500 points | "
-            "85.0% after 500 points |") in text
-    assert "not reach 80% within 100,000 events: the factor is more than 500 (312 counting babbling)" in text
-    assert "needs 50,000 steps, 1,000 of her gaze events: a factor of 5.0 in events" in text
+    assert "| same | passive | 60% | 178 [178, 178] (3/3 both, 3 active) | 88.9 [88.9, 88.9]" in text
+    assert "| same | passive | 80% | more than 178 [178, 178] (0/3 both, 3 active)" in text
+    assert "not within 10,000 events (0/3)" in text
+    assert "| passive | learning_rate | 0.03-3 (log) | 0.2 | **yes** |" in text
     assert "at least 50" in text and "The comparison ran with the search's winners." in text
     tuning["metrics"]["best_passive"] = {"learning_rate": 0.3}
     assert "differ from the search's winners" in learners_report.section(learners, tuning, {})
