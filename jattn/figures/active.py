@@ -1,6 +1,7 @@
 """``figures/active_curve.png``: same-subject and mixed accuracy against Nico's points per caregiver,
-each toy-choice policy against uniform (mean and 95% t-interval over seeds), and where the
-stopping rule stops: Nico's estimate there against the truth."""
+each toy-choice policy against uniform (mean and 95% t-interval over seeds) with the levels
+at which they are compared, per seed (dotted), and where the stopping rule stops: Nico's
+estimate there against the truth."""
 
 from __future__ import annotations
 
@@ -30,6 +31,8 @@ def draw(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[
             axis.fill_between(x, low, high, color=COLOURS.get(policy), alpha=0.12)
         axis.axhline(metrics[f"uniform_{kind}_at_budget"], color="grey", ls="--", lw=1,
                      label=f"uniform at {metrics['budget']}")
+        for level in metrics.get(f"levels_{kind}", []):  # where the policies are compared, per seed
+            axis.axhline(level, color="grey", ls=":", lw=1)
         axis.set_xscale("log")
         axis.set_ylim(0, 1)
         axis.set_xlabel("Nico's points per caregiver")

@@ -3,13 +3,57 @@
 
 from __future__ import annotations
 
+SETTINGS = (("same", "Same-subject"), ("mixed", "Mixed"))
+
 
 def _pct(value: float | None) -> str:
     return "n/a" if value is None else f"{100 * value:.1f}%"
 
 
-def _count(value: float | None, budget: int) -> str:
-    return f"not within {budget}" if value is None else f"{value:.0f}"
+def _level(level: float) -> str:
+    return f"{100 * level:g}"  # as stages/active.level_key names it
+
+
+def _num(value: float, unit: str = "") -> str:
+    """Two significant figures at least: 5.3, 31, 2.4 min."""
+    return f"{value:.1f}{unit}" if value < 10 else f"{value:.0f}{unit}"
+
+
+def _interval(summary: dict, unit: str = "") -> str:
+    return (f"{_num(summary['mean'], unit)} [{_num(summary['low'])}, {_num(summary['high'])}]"
+            if summary["mean"] is not None else "—")
+
+
+def _reached(summary: dict) -> str:
+    """Points (or minutes) to a level over the seeds that reached it, and how many did."""
+    if summary["mean"] is None:
+        return f"not within {summary['budget']:.0f} (0/{summary['seeds']})"
+    return f"{_interval(summary)}, {summary['seeds_reached']}/{summary['seeds']}"
+
+
+def _factor(summary: dict) -> str:
+    if summary["mean"] is None:
+        return f"n/a (0/{summary['seeds']})"
+    bound = "more than " if summary["more_than"] else ""
+    return (f"{bound}{summary['mean']:.2f}× [{summary['low']:.2f}, {summary['high']:.2f}], "
+            f"{summary['active_seeds_reached']}/{summary['seeds']}")
+
+
+def _level_table(m: dict, setting: str, title: str, policies: list[str]) -> list[str]:
+    levels = m[f"levels_{setting}"]
+    columns = [f"points to {_level(v)}% | minutes to {_level(v)}% | factor vs uniform, {_level(v)}%"
+               for v in levels]
+    header = "| policy | " + " | ".join(columns) + " |"
+    lines = [f"{title}, at levels {', '.join(_level(v) + '%' for v in levels)}:", "", header,
+             "|---|" + "---|---|---|" * len(levels)]
+    for p in policies:
+        cells = []
+        for level in levels:
+            name = f"{_level(level)}_{setting}_{p}"
+            factor = "— (the reference)" if p == "uniform" else _factor(m[f"factor_{name}"])
+            cells += [_reached(m[f"points_to_{name}"]), _interval(m[f"minutes_to_{name}"], " min"), factor]
+        lines.append(f"| {p} | " + " | ".join(cells) + " |")
+    return lines + [""]
 
 
 def section(record: dict | None) -> str:
@@ -17,25 +61,32 @@ def section(record: dict | None) -> str:
     if record is None:
         return "\n".join(lines + ["Not measured in this run: `make active` measures it."])
     m = record["metrics"]
+    if "levels_same" not in m:
+        return "\n".join(lines + ["`active.yaml` is from an older `jattn active`: `make active` measures "
+                                  "it anew."])
     budget = m["budget"]
     policies = [key[len("same_at_budget_"):] for key in m if key.startswith("same_at_budget_")]
     lines += [f"`jattn active`, {m['seeds']} seeds, statistical perception, the paper's RBFN trained on "
               "each policy's samples and scored on held-out caregiver-led trials (`active.yaml`, "
               f"`figures/active_curve.png`). Uniform (the paper's protocol) after {budget} points per "
-              "caregiver: "
-              f"same-subject {_pct(m['uniform_same_at_budget'])}, mixed {_pct(m['uniform_mixed_at_budget'])}. "
-              "The columns *to match uniform* give the points per caregiver a policy needs to reach that "
-              "(log-linear between checkpoints; the goal: at most half of uniform's).", "",
-              f"| policy | same-subject at {budget} | mixed at {budget} | to match uniform, same | "
-              "to match uniform, mixed | `estimate` stops at (median) | its estimate there | the truth there "
-              "| stop reasons (target / no gain / budget) | thinking per point, median / max |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              f"caregiver: same-subject {_pct(m['uniform_same_at_budget'])}, "
+              f"mixed {_pct(m['uniform_mixed_at_budget'])}.", "",
+              "The policies are compared where each seed's curve first reaches a level below uniform's plateau "
+              "(log-linear between checkpoints): points per caregiver and minutes with each caregiver "
+              f"(one point {m['point_s_mean']:.1f} s, its whole episode), geometric mean [95% t-interval over "
+              "the seeds that reached it], seeds reached; the factor is uniform's points / the policy's per "
+              "seed (above 1: the policy needs fewer), \"more than\" where uniform did not reach the level "
+              f"within {budget} on a seed and its budget stands in.", ""]
+    for setting, title in SETTINGS:
+        lines += _level_table(m, setting, title, policies)
+    lines += [f"| policy | same-subject at {budget} | mixed at {budget} | `estimate` stops at (median) | "
+              "its estimate there | the truth there | stop reasons (target / no gain / budget) | "
+              "thinking per point, median / max |",
+              "|---|---|---|---|---|---|---|---|"]
     for p in policies:
         reasons = m[f"stop_reasons_{p}"]
         lines.append(
             f"| {p} | {_pct(m[f'same_at_budget_{p}'])} | {_pct(m[f'mixed_at_budget_{p}'])} | "
-            f"{_count(m[f'samples_to_uniform{budget}_same_{p}'], budget)} | "
-            f"{_count(m[f'samples_to_uniform{budget}_mixed_{p}'], budget)} | "
             f"{m[f'stop_samples_median_{p}']:.0f} | {_pct(m[f'stop_estimated_accuracy_median_{p}'])} | "
             f"{_pct(m[f'stop_true_accuracy_median_{p}'])} | "
             f"{reasons['target']} / {reasons['no gain']} / {reasons['budget']} | "

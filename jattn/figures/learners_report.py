@@ -21,7 +21,8 @@ RECEIVES = {
                "the paper's RBFN refit at every checkpoint, (spread, goal) by 5-fold CV on its own samples"),
     "passive": ("her tracked resting head pose; her face where Nico found it; the toys where Nico's stereo "
                 "puts them (placed anew: the survey's error)",
-                "blocks of events, then minibatch back-propagation replaying its latest successes, a decaying rate"),
+                "blocks of events, then minibatch back-propagation replaying its latest successes, a "
+                "decaying rate"),
     "rl": ("her tracked head pose every 10 Hz frame while Nico looks at her, what is at its fovea (through "
            "the reward); its grid spans the directions from her face to the toys as Nico perceived them",
            "SARSA with softmax, a step decaying with each pair's visits"),

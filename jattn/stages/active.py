@@ -16,6 +16,12 @@ Nico tracks it):
   samples, tested on her trials; averaged over the caregivers.
 - *mixed* at n: one network on every caregiver's first n samples, tested on all trials.
 - *at the stop*: the same-subject network on her samples up to the stop.
+
+The policies are compared where each seed's curve (same-subject: its mean over the
+caregivers) first reaches fixed accuracies below uniform's plateau (``active.levels_same``,
+``levels_mixed``): in points per caregiver and in minutes of her time (a point lasts its
+episode), and as the factor uniform's points / the policy's, per seed, with 95% intervals
+over the seeds.
 """
 
 from __future__ import annotations
@@ -30,13 +36,14 @@ from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
 from jattn.core.seeding import generator
+from jattn.core.timing import FRAME_S
 from jattn.episodes.learner_world import rest_poses, visit_people
 from jattn.episodes.robot_led import point_for
-from jattn.evaluation.intervals import crossing
+from jattn.evaluation.intervals import crossings, factor_summary, level_summary
 from jattn.learning.active import ActiveLearner
 from jattn.learning.toy_choice import Collection, collect
 
-SCHEMA = "jattn.active/1"
+SCHEMA = "jattn.active/2"  # 2: crossings of fixed levels per seed, point_s
 REASONS = ("target", "no gain", "budget")  # stop_reason_* codes
 
 
@@ -65,10 +72,13 @@ def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> d
     settings = config.active
     subjects = list(config.caregiver.subjects.values())
     collected: dict[str, list[Collection]] = {policy: [] for policy in settings.policies}
+    point_s: dict[str, list[list[float]]] = {policy: [] for policy in settings.policies}
 
     def visit(robot, audience, table, index, tracker) -> None:
         for policy in settings.policies:
-            collected[policy].append(_collect(config, seed, policy, robot, audience, table, index, tracker))
+            run, lengths = _collect(config, seed, policy, robot, audience, table, index, tracker)
+            collected[policy].append(run)
+            point_s[policy].append(lengths)
 
     people = visit_people(config, subjects, generator(seed, "active/calibration"), reach_model, visit,
                           (seed, "active"))
@@ -96,22 +106,28 @@ def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> d
                                                   for run in runs])
         out[f"labels_{policy}"] = np.array([run.network.labels for run in runs])
         out[f"think_ms_{policy}"] = np.array([1000 * np.array(run.think_s) for run in runs])
+        out[f"point_s_{policy}"] = np.array(point_s[policy])  # (S, budget)
     out["toy_true_m"] = people.toys_true_m
     return out
 
 
-def _collect(config: Config, seed: int, policy: str, robot, audience, table, index: int, tracker) -> Collection:
-    """Her ``active.budget`` points by ``policy``, the stop recorded on the way. The world's draws
-    (sightings, responses) and the tracker's noise start alike for every policy."""
+def _collect(config: Config, seed: int, policy: str, robot, audience, table, index: int, tracker
+             ) -> tuple[Collection, list[float]]:
+    """Her ``active.budget`` points by ``policy``, the stop recorded on the way, and how long each
+    point lasted (s of her time). The world's draws (sightings, responses) and the tracker's
+    noise start alike for every policy."""
     subject = list(config.caregiver.subjects.values())[index]
     world, noise = generator(seed, f"active/world/{index}"), generator(seed, f"active/tracker/{index}")
+    point_s: list[float] = []
 
     def point(toy: int) -> tuple[np.ndarray, np.ndarray]:
         episode = point_for(robot, audience, table, subject, config, world, index, 0, (tracker, noise), toy=toy)
+        # The whole episode, as collect-headpose counts it: the next point begins after her response.
+        point_s.append(float(episode.times_s[-1] + FRAME_S))
         return episode.pose_at(episode.complete_s + config.collect.extraction_delay_s), episode.toy_position_m
 
     return collect(point, policy, "estimate", config.active.budget, config.collect.choice, table.perceived_m,
-                   generator(seed, f"active/choice/{policy}/{index}"), through_budget=True)
+                   generator(seed, f"active/choice/{policy}/{index}"), through_budget=True), point_s
 
 
 class _Scorer:
@@ -130,21 +146,44 @@ class _Scorer:
         return float(np.mean(named == test_toys))
 
 
+def level_key(level: float) -> str:
+    """A level's part of a metric's name: 0.8 -> "80"."""
+    return f"{100 * level:g}"
+
+
 def _metrics(arrays: dict[str, np.ndarray], settings) -> dict:
     checkpoints = arrays["checkpoints"]
-    same = {p: arrays[f"same_{p}"].mean(axis=(0, 1)) for p in settings.policies}  # over seeds, subjects
-    mixed = {p: arrays[f"mixed_{p}"].mean(axis=0) for p in settings.policies}
+    # Per seed: same-subject averaged over the caregivers first, as the figure draws it.
+    curves = {"same": {p: arrays[f"same_{p}"].mean(axis=1) for p in settings.policies},
+              "mixed": {p: arrays[f"mixed_{p}"] for p in settings.policies}}
+    levels = {"same": settings.levels_same, "mixed": settings.levels_mixed}
     at = list(checkpoints).index(settings.budget) if settings.budget in checkpoints else len(checkpoints) - 1
-    reference_same, reference_mixed = same["uniform"][at], mixed["uniform"][at]
+    point_s = {p: float(arrays[f"point_s_{p}"].mean()) for p in settings.policies}
     metrics: dict = {"seeds": len(arrays["seeds"]), "budget": settings.budget,
-                     "uniform_same_at_budget": float(reference_same),
-                     "uniform_mixed_at_budget": float(reference_mixed)}
+                     "levels_same": list(settings.levels_same), "levels_mixed": list(settings.levels_mixed),
+                     "point_s_mean": float(np.mean([arrays[f"point_s_{p}"] for p in settings.policies])),
+                     "warnings": []}
+    for setting in ("same", "mixed"):
+        uniform_at_budget = float(curves[setting]["uniform"][:, at].mean())
+        metrics[f"uniform_{setting}_at_budget"] = uniform_at_budget
+        for level in levels[setting]:
+            if level >= uniform_at_budget:
+                metrics["warnings"].append(f"active.levels_{setting} {level} is not below uniform's "
+                                           f"{uniform_at_budget:.3f} at the budget: its crossings are read on "
+                                           "the plateau, or not within the budget")
+            uniform = crossings(checkpoints, curves[setting]["uniform"], level)
+            for p in settings.policies:
+                name = f"{level_key(level)}_{setting}_{p}"
+                metrics[f"points_to_{name}"] = level_summary(checkpoints, curves[setting][p], level)
+                # Minutes with each caregiver: her points at the policy's mean point length.
+                metrics[f"minutes_to_{name}"] = level_summary(checkpoints * point_s[p] / 60,
+                                                              curves[setting][p], level)
+                metrics[f"factor_{name}"] = factor_summary(
+                    uniform, crossings(checkpoints, curves[setting][p], level), float(checkpoints[-1]))
     for p in settings.policies:
-        key = f"samples_to_uniform{settings.budget}"
-        metrics[f"{key}_same_{p}"] = crossing(checkpoints, same[p], reference_same)
-        metrics[f"{key}_mixed_{p}"] = crossing(checkpoints, mixed[p], reference_mixed)
-        metrics[f"same_at_budget_{p}"] = float(same[p][at])
-        metrics[f"mixed_at_budget_{p}"] = float(mixed[p][at])
+        metrics[f"point_s_mean_{p}"] = point_s[p]
+        metrics[f"same_at_budget_{p}"] = float(curves["same"][p][:, at].mean())
+        metrics[f"mixed_at_budget_{p}"] = float(curves["mixed"][p][:, at].mean())
         metrics[f"stop_samples_median_{p}"] = float(np.median(arrays[f"stop_samples_{p}"]))
         metrics[f"stop_estimated_accuracy_median_{p}"] = float(np.nanmedian(arrays[f"stop_estimate_{p}"]))
         metrics[f"stop_true_accuracy_median_{p}"] = float(np.median(arrays[f"stop_true_{p}"]))
