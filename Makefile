@@ -29,15 +29,17 @@ all: $(STAGE_TARGETS) $(RUNDIR)/report.md
 $(RUNDIR)/report.md: $(RUNDIR)/learners.npz $(RUNDIR)/evaluation.npz
 	$(JATTN) draw evaluate $(COMMON)
 
-# Fig. 8 measured: the three learners on one world (about 7 min at default size).
+# Fig. 8 measured: the three learners, each seed its own world and people (about 13 min at
+# default size on 2 cores).
 fig8: $(TARGET_compare_learners) $(RUNDIR)/report.md
 
 # Beyond the paper: Nico chooses which toy to point at, and when to stop (runs/<run>/active.*,
-# figures/active_curve.png; about 12 min on 2 cores at default size). Not in `make all`.
+# figures/active_curve.png; last tried it had not finished after 61 min beside other jobs). Not in
+# `make all`.
 active: $(INSTALLED) $(TARGET_train_reach) $(call section,run world point caregiver collect rbfn active)
 	$(JATTN) active $(COMMON) --jobs $(JOBS)
 
-# The same search of every learner's unsourced parameters (seeds 1000-1001, about 15 min on
+# The same search of every learner's unsourced parameters (seeds 1000-1001, about 50 min on
 # 2 cores): its winners (learners_tuning.yaml, best_*) go into learners.* of the config by hand.
 tune-learners: $(INSTALLED) $(TARGET_train_reach) $(call section,run world point caregiver collect rbfn babble learners tuning)
 	$(JATTN) tune-learners $(COMMON) --jobs $(JOBS)

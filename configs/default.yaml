@@ -305,16 +305,18 @@ learners:
   passive_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000, 1000000, 3000000]  # her gaze events
   passive_same_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000]
   reinforcement_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000, 1000000]  # 10 Hz time steps
-  reinforcement_same_checkpoints: [1000, 3000, 10000, 30000, 100000, 200000]
+  reinforcement_same_checkpoints: [1000, 3000, 10000, 30000, 100000]
   rl_session_steps: 3000    # 5 min with one caregiver, then the next
   rl_pause_s: 1.0           # she looks at Nico this long between gaze events
   reinforcement_algorithm: sarsa
   # Overrides of the learners' own parameters (learning/active.py, passive.py and
   # reinforcement.py give each default and whether it is from the source): the winners of
   # `make tune-learners` (runs/default/learners_tuning.yaml), only parameters no source gives.
-  active: {}
-  passive: {}
-  reinforcement: {}
+  # Search of 2026-12-17 (seeds 1000-1001, 17 / 33 / 33 candidates): passive's
+  # rate_decay_updates won at its range's top end (flagged): its range is too narrow.
+  active: {spread_scale: 3.22, goal_scale: 2.64}
+  passive: {learning_rate: 0.402, rate_decay_updates: 263000, capture_deg: 28.3, gate_midpoint_events: 16100}
+  reinforcement: {learning_rate: 0.0137, rate_decay_visits: 61.4, temperature: 0.158, discount: 0.459}
 
 tuning:
   # tune-learners: the same Sobol search for every learner (jattn/stages/tune_learners.py).

@@ -197,8 +197,8 @@ STAGES: tuple[Stage, ...] = (
           options=(Option("--jobs", "Seeds run in parallel processes (default: 2, or 1 on one core).", int,
                           minimum=1, keyword="jobs"),),
           figures=(Figure("jattn.figures.learners:draw", ("figures/fig8.png", "figures/fig8_control.png")),),
-          summary=("final_accuracy_active_same", "final_accuracy_active_mixed", "final_accuracy_passive_mixed",
-                   "final_accuracy_rl_mixed", "wall_s")),
+          summary=("auc_active_same", "auc_rl_same", "auc_passive_same", "auc_active_mixed", "auc_rl_mixed",
+                   "auc_passive_mixed", "wall_s")),
     Stage("active", "Toy-choice policies against uniform and the stopping rule, on one statistical world "
           "per seed; active_curve.png.", "jattn.stages.active", "active",
           ("run", "world", "point", "caregiver", "collect", "rbfn", "active"),
