@@ -48,7 +48,7 @@ class People:
     toys_perceived_m: np.ndarray  # (K, 3) where Nico's survey put them
     eyes_centre_m: np.ndarray  # Nico's eyes (looking at her): the origin of its gaze directions
     caregiver: CaregiverConfig = field(default_factory=CaregiverConfig)  # her sway at rest
-    faces_m: np.ndarray | None = None  # (S, 3) where Nico found her face (None: at her head)
+    faces_m: np.ndarray | None = None  # (S, 3) where Nico found her face (None: not looked for)
     # Per axis, the rms error of Nico's stereo on the surveyed toys (m): how far from the truth
     # it would put a toy placed anew (``seen_toys_m``).
     stereo_error_sd_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
@@ -62,8 +62,13 @@ class People:
     def face_direction(self, subjects: int | list[int]) -> np.ndarray:
         """Unit direction from Nico's eyes to her face where Nico found it (the mean over
         ``subjects`` when several: where a learner of them all starts its gaze)."""
-        faces = self.heads_m if self.faces_m is None else self.faces_m
-        return unit(np.mean(faces[np.atleast_1d(subjects)], axis=0) - self.eyes_centre_m)
+        return unit(np.mean(self.found_faces_m()[np.atleast_1d(subjects)], axis=0) - self.eyes_centre_m)
+
+    def found_faces_m(self) -> np.ndarray:
+        """(S, 3) where Nico found each face; never her seat in its place."""
+        if self.faces_m is None:
+            raise ValueError("these people have no faces_m: Nico has not found their faces")
+        return self.faces_m
 
     def seen_toys_m(self, toys_m: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """Where Nico's stereo puts toys at ``toys_m`` (..., 3): the truth plus an error of the

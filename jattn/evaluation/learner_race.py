@@ -270,9 +270,8 @@ def passive_curve(config: Config, world: World, parameters: PassiveParameters, l
 def range_directions(people: People, group: list[int]) -> np.ndarray:
     """The directions her head can face as Nico perceives them: from where it found her face to
     each toy of its survey and to its own eyes -- the span of the reinforcement learner's grid."""
-    faces = people.heads_m if people.faces_m is None else people.faces_m
     ends = np.concatenate([people.toys_perceived_m, people.eyes_centre_m[None]])
-    offsets = (ends[None] - faces[group][:, None]).reshape(-1, 3)
+    offsets = (ends[None] - people.found_faces_m()[group][:, None]).reshape(-1, 3)
     return offsets / np.linalg.norm(offsets, axis=1, keepdims=True)
 
 
