@@ -1,6 +1,25 @@
 # jattn: the pipeline as file targets. `make all` and `make test` work on a fresh machine:
 # the virtual environment is itself a target.
 PYTHON ?= python3
+# Independent rules at once, without typing -j: reach-curve, the figures and compare-learners run
+# beside the babble -> ... -> collect-headpose -> train-rbfn -> evaluate chain, one per core.
+# Output is grouped per rule (--output-sync): a stage's lines appear together when it ends, and
+# its progress bar, which needs a terminal, is not drawn. A -j given on the command line wins
+# (make 4.3 lets it override this; 4.4 shows it in MAKEFLAGS, which this checks); `make -j1` runs
+# one rule at a time. Goals that are one recipe (test, lint, benches, sweeps, active, video...)
+# keep their live output: nothing beside them could run anyway. The stages that run seeds or
+# candidates in processes of their own (compare-learners, tune-learners, active: --jobs, joblib)
+# keep their own count: make's job slots and joblib's workers do not share a budget, so
+# compare-learners' two workers beside the chain load two cores with three processes for a
+# while -- no core idles, and the chain, the critical path, is not held back for long.
+NPROC := $(or $(shell nproc 2>/dev/null),2)
+SERIAL_GOALS := test lint bench bench-seeds bench-sweep seeds sensitivity tune-learners active video \
+  registry venv clean
+ifeq ($(filter -j% --jobs%,$(MAKEFLAGS)),)
+ifneq ($(filter-out $(SERIAL_GOALS),$(or $(MAKECMDGOALS),all)),)
+MAKEFLAGS += --jobs=$(NPROC) --output-sync=target
+endif
+endif
 CONFIG ?= configs/default.yaml
 RUN ?= $(basename $(notdir $(CONFIG)))
 VENV := .venv
@@ -9,13 +28,15 @@ INSTALLED := $(VENV)/.installed
 JATTN := $(BIN)/jattn
 RUNDIR := runs/$(RUN)
 COMMON := --config $(CONFIG) --run $(RUN)
-# Code, and the numbers in data/ that reports read, are inputs of every artifact: a change to
-# them reruns what it could have changed.
-SOURCES := $(shell find jattn -name '*.py' 2>/dev/null) $(wildcard data/*.yaml)
+# Code enters per rule: each rule of stages.mk depends on the jattn/**/*.py files its command can
+# run (found from their imports by jattn/imports.py: the CLI, the stage's module and what it
+# imports, or the figure code of a redraw rule) and the data/ files those read, so an edit reruns
+# only what it could have changed: a plot's colour redraws that figure, a learner reruns Fig. 8.
 # Config enters per section: $(RUNDIR)/.config/<section>.yaml is rewritten only when that
 # section's resolved values change, so editing one section reruns only the stages that read it
-# and those downstream of them. The per-stage rules, SECTION_NAMES and STAGE_TARGETS come from
-# the stage registry (jattn/registry.py) through stages.mk.
+# and those downstream of them. The per-stage and per-figure rules, SECTION_NAMES and
+# STAGE_TARGETS come from the stage registry (jattn/registry.py) through stages.mk; after an
+# import is added or removed, `make registry` rewrites it (a test says when it is stale).
 include stages.mk
 .DEFAULT_GOAL := all
 STAMPS := $(foreach name,$(SECTION_NAMES),$(RUNDIR)/.config/$(name).yaml)
@@ -23,15 +44,13 @@ section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 
 .PHONY: all test figures fig8 tune-learners active video lint bench bench-seeds bench-sweep seeds sensitivity registry clean venv FORCE
 
-all: $(STAGE_TARGETS) $(RUNDIR)/report.md
-
-# evaluate writes report.md; compare-learners (Fig. 8), which runs after it, adds its section.
-$(RUNDIR)/report.md: $(RUNDIR)/learners.npz $(RUNDIR)/evaluation.npz
-	$(JATTN) draw evaluate $(COMMON)
+# Ends with report.md: evaluate writes it, and its rule in stages.mk draws it again once
+# compare-learners (Fig. 8) has added its section.
+all: $(STAGE_TARGETS)
 
 # Fig. 8 measured: the three learners, each seed its own world and people (about 13 min at
 # default size on 2 cores).
-fig8: $(TARGET_compare_learners) $(RUNDIR)/report.md
+fig8: $(FIGURES_compare_learners) $(RUNDIR)/report.md
 
 # Beyond the paper: Nico chooses which toy to point at, and when to stop (runs/<run>/active.*,
 # figures/active_curve.png; last tried it had not finished after 61 min beside other jobs). Not in
@@ -52,6 +71,8 @@ video: $(TARGET_collect_headpose) $(TARGET_train_rbfn)
 
 venv: $(INSTALLED)
 
+# Every rule that runs $(JATTN) or $(BIN)/... has this upstream (directly, through the config
+# stamps, or through the artifacts of the stages that have it), so it is made first, and once.
 $(INSTALLED): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[test,cluster]'

@@ -34,6 +34,19 @@ def draw_figures(item: Stage, config: Config, run_dir: Path, artifacts: dict[str
             say(f"wrote {path}")
 
 
+def _compute(module: Any, config: Config, keywords: dict[str, Any], progress: Progress) -> tuple[dict, dict]:
+    """``module.run`` with one BLAS thread in this process and in each worker it starts. The
+    stages run in parallel by processes (``--jobs``, and make's two at once); a second BLAS
+    thread per process on two cores only contends with them (measured: the RBF networks' least
+    squares three times slower beside another process), and results do not depend on how
+    many threads a machine would give."""
+    from joblib import parallel_config
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1), parallel_config(backend="loky", inner_max_num_threads=1):
+        return module.run(config, **keywords, progress=progress)
+
+
 def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, Any] | None = None,
               progress: Progress = no_progress, say: Callable[[str], None] = lambda _: None,
               warn: Callable[[str], None] = lambda _: None) -> dict:
@@ -44,7 +57,7 @@ def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, An
     if item.artifact:
         module = item.load()
         data = {inp.artifact: artifacts[inp.artifact] for inp in item.inputs if inp.to_run}
-        arrays, metrics = module.run(config, **data, **(keywords or {}), progress=progress)
+        arrays, metrics = _compute(module, config, {**data, **(keywords or {})}, progress)
         path = write_artifact(run_dir, item.artifact, arrays, schema=module.SCHEMA, seed=config.run.seed,
                               config=config.section(*item.sections), metrics=metrics,
                               inputs={name: run_dir / f"{name}.npz" for name, art in artifacts.items()

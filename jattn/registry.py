@@ -5,7 +5,8 @@ the artifact it writes, the config sections it reads, the upstream artifacts it
 loads (and which of their config sections must match), its extra command-line
 options and the figures drawn from its outputs. ``jattn.cli`` makes a typer command
 of each; ``python -m jattn.registry makefile`` writes ``stages.mk``, the Makefile's
-per-stage rules (a test checks it is current).
+per-stage and per-figure rules, each depending on the code files it runs (``jattn.imports``
+reads them from the imports); a test checks it is current.
 
 Adding a stage: a module in ``jattn/stages/`` (``SCHEMA``, ``run(config, <inputs>...,
 progress)`` returning arrays and metrics), its config section in ``config.py``, and an
@@ -45,6 +46,7 @@ class Figure:
     draw: str  # "module:function"
     files: tuple[str, ...]  # under runs/<run>/ (for the Makefile)
     sections: tuple[str, ...] = ()  # config sections the drawing reads beyond the stage's
+    after: tuple[str, ...] = ()  # artifacts of later stages it also reads where present: drawn again after them
 
 
 @dataclass(frozen=True)
@@ -153,6 +155,8 @@ STAGES: tuple[Stage, ...] = (
     Stage("reach-curve", "Forward-model and reaching error against the babbling budget (reach_curve.png).",
           "jattn.stages.reach_curve", "reach_curve",
           ("run", "world", "babble", "forward_model", "point", "curve"),
+          options=(Option("--jobs", "Babbling seeds in parallel processes (default: 2, or 1 on one core); "
+                          "the same artifact whatever the number.", int, minimum=1, keyword="jobs"),),
           figures=(Figure("jattn.figures.reach_curve:draw", ("figures/reach_curve.png",)),)),
     Stage("collect-headpose", "Point for simulated caregivers, track their heads, measure the social "
           "delay; Figs 4-5.", "jattn.stages.collect_headpose", "headpose",
@@ -161,7 +165,9 @@ STAGES: tuple[Stage, ...] = (
           options=(Option("--delay", "Extract the head pose this many s after the arm stops, or "
                           "'learned' [default: collect.extraction_delay_s].", overrides=_delay),
                    Option("--subjects", "Comma-separated subject names [default: all of "
-                          "caregiver.subjects].", keyword="only", parse=_names), GUI),
+                          "caregiver.subjects].", keyword="only", parse=_names), GUI,
+                   Option("--jobs", "Caregivers visited in parallel processes (default: 2, or 1 on one "
+                          "core); the same artifact whatever the number.", int, minimum=1, keyword="jobs")),
           figures=(Figure("jattn.figures.social_delay:draw", ("figures/fig4.png", "figures/fig5.png")),)),
     Stage("train-rbfn", "Train the joint-attention networks (head pose -> toy), spread and goal by CV; "
           "Fig. 6.", "jattn.stages.train_rbfn", "rbfn", ("run", "rbfn"),
@@ -176,8 +182,11 @@ STAGES: tuple[Stage, ...] = (
           inputs=(Input("headpose", ("world", "caregiver")), Input("rbfn", ("rbfn",)),
                   Input("reach_model", required=False), Input("pointing", to_run=False, required=False),
                   Input("babble", to_run=False, required=False)),
+          options=(Option("--jobs", "Repeats and caregivers' closed loops in parallel processes (default: "
+                          "2, or 1 on one core); the same artifact whatever the number.", int, minimum=1,
+                          keyword="jobs"),),
           figures=(Figure("jattn.figures.attention:draw_evaluation", ("figures/fig7.png",)),
-                   Figure("jattn.figures.report:draw", ("report.md",))),
+                   Figure("jattn.figures.report:draw", ("report.md",), after=("learners",))),
           summary=("same_subject_accuracy", "cross_subject_accuracy", "mixed_accuracy",
                    "same_subject_accuracy_bayes", "mixed_accuracy_bayes", "mixed_misclassified",
                    "closed_loop_success_rate")),
@@ -231,37 +240,98 @@ def resolve(dotted: str) -> Callable[..., Any]:
     return getattr(importlib.import_module(module), name)
 
 
+# What every recipe runs: the ``jattn`` console script (``[project.scripts]`` in pyproject.toml),
+# which dispatches to the stage's command; a redraw rule's recipe is its ``draw`` command.
+CLI = "jattn.cli:main"
+DRAW = "jattn.cli:draw"
+
+
+def sources(item: Stage, redraw: bool = False) -> tuple[str, ...]:
+    """Where the code a rule of ``item`` runs starts, for ``jattn.imports``: the CLI and the
+    stage's module, or -- for its redraw rule -- its figures' ``draw`` functions; both import the
+    upstream stages' modules (for their ``SCHEMA``), a redraw the stage's own too."""
+    upstream = [f"{producer(inp.artifact).module}:SCHEMA" for inp in item.inputs]
+    drawn = [figure.draw for figure in item.figures]
+    if redraw:
+        return (CLI, DRAW, f"{item.module}:SCHEMA", *upstream, *drawn)
+    if not item.module:  # a stage that only draws: its rule is its figures'
+        return (CLI, *upstream, *drawn)
+    # Its recipe draws the figures too, but their code cannot change the artifact: the redraw
+    # rule, downstream of it, depends on that code and draws them again.
+    return (CLI, item.module, *upstream, *([item.afterword] if item.afterword else []))
+
+
+def _variable(name: str, words: list[str], width: int = 110) -> list[str]:
+    """``name := words``, wrapped with backslash-newlines (which make reads as spaces)."""
+    lines, line = [], f"{name} :="
+    for word in words:
+        if len(line) + 1 + len(word) > width - 2:
+            lines.append(f"{line} \\")
+            line = " "
+        line += f" {word}"
+    return [*lines, line]
+
+
 def makefile() -> str:
-    """``stages.mk``: a rule per stage, a redraw rule per figure that reads config sections of its
-    own (so that editing one redraws it without rerunning the stage), and the variables the
-    Makefile builds ``all`` from."""
+    """``stages.mk``: a rule per stage, a redraw rule per stage's figures (so that editing their
+    code, or a config section only they read, draws them again without rerunning the stage), and
+    the variables the Makefile builds ``all`` from. Each rule depends on the files of the code it
+    runs and the ``data/`` files that code reads (``jattn.imports``), not on the whole package."""
     from jattn.config import Config  # not at import: ``jattn --help`` needs no config
+    from jattn.imports import ROOT, Imports
 
     names = [field.name for field in dataclasses.fields(Config)]
+    graph = Imports()
+
+    def files(roots: tuple[str, ...]) -> list[str]:
+        return [str(path.relative_to(ROOT)) for path in graph.sources(roots)]
+
+    common = files((CLI,))
     rules, targets = [], []
+
+    def code(variable: str, roots: tuple[str, ...]) -> str:
+        """``SOURCES_<variable>`` defined in ``rules``: the CLI's files, then the rule's own."""
+        rules.extend(_variable(f"SOURCES_{variable}",
+                               ["$(SOURCES_cli)", *(path for path in files(roots) if path not in common)]))
+        return f"$(SOURCES_{variable})"
+
     for item in STAGES:
+        key = item.command.replace("-", "_")
         upstream = [f"$(RUNDIR)/{inp.artifact}.npz" for inp in item.inputs]
-        prerequisites = [*upstream, f"$(call section,{' '.join(item.sections)})", "$(SOURCES)"]
-        if not upstream:
-            prerequisites.append("$(INSTALLED)")
         written = [file for figure in item.figures for file in figure.files if file != item.target]
         rules.append(f"# {item.command}: {item.help}")
         if written:
             rules.append(f"# Also writes {', '.join(written)}.")
-        rules += [f"TARGET_{item.command.replace('-', '_')} := $(RUNDIR)/{item.target}",
-                  f"$(RUNDIR)/{item.target}: {' '.join(prerequisites)}",
+        rules.append(f"TARGET_{key} := $(RUNDIR)/{item.target}")
+        prerequisites = [*upstream, f"$(call section,{' '.join(item.sections)})", code(key, sources(item))]
+        if not upstream:
+            prerequisites.append("$(INSTALLED)")
+        rules += [f"$(RUNDIR)/{item.target}: {' '.join(prerequisites)}",
                   f"\t$(JATTN) {item.command} $(COMMON)", ""]
         if item.in_all:
             targets.append(f"$(RUNDIR)/{item.target}")
-        for figure in (figure for figure in item.figures if figure.sections and item.artifact):
-            drawn = f"$(RUNDIR)/{figure.files[0]}"
-            sections = [name for name in names if name in figure.sections]
-            rules += [f"# {item.command}'s {figure.files[0]} also reads `{' '.join(sections)}`: redrawn alone.",
-                      f"{drawn}: $(RUNDIR)/{item.artifact}.npz $(call section,{' '.join(sections)}) $(SOURCES)",
-                      f"\t$(JATTN) draw {item.command} $(COMMON)", ""]
-            targets.append(drawn)
-    head = ["# Generated by `python -m jattn.registry makefile` from jattn/registry.py: do not edit.",
-            f"SECTION_NAMES := {' '.join(names)}", f"STAGE_TARGETS := {' '.join(targets)}", ""]
+        if not (item.figures and item.artifact):
+            continue
+        # One rule (a grouped target: one recipe makes them all) for what `jattn draw` draws.
+        drawn = [f"$(RUNDIR)/{figure.files[0]}" for figure in item.figures]
+        own = [name for name in names if any(name in figure.sections for figure in item.figures)]
+        later = [name for figure in item.figures for name in figure.after]
+        rules.append(f"# {item.command}'s figures, drawn again alone when their code"
+                     + (f" or `{' '.join(own)}`" if own else "") + " changed"
+                     + (f", and after {', '.join(later)}, which they also read" if later else "") + ".")
+        rules.append(f"FIGURES_{key} := {' '.join(drawn)}")
+        prerequisites = [f"$(RUNDIR)/{name}.npz" for name in (item.artifact, *later)]
+        prerequisites += [f"$(call section,{' '.join(own)})"] if own else []
+        prerequisites.append(code(f"draw_{key}", sources(item, redraw=True)))
+        rules += [f"{' '.join(drawn)}{' &:' if len(drawn) > 1 else ':'} {' '.join(prerequisites)}",
+                  f"\t$(JATTN) draw {item.command} $(COMMON)", ""]
+        if item.in_all:
+            targets += drawn
+    head = ["# Generated by `python -m jattn.registry makefile` from jattn/registry.py and the imports of",
+            "# the code each rule runs (jattn/imports.py): do not edit; `make registry` rewrites it.",
+            f"SECTION_NAMES := {' '.join(names)}", *_variable("STAGE_TARGETS", targets),
+            "# What every rule runs: the CLI, a stage's execution, the registry, the config.",
+            *_variable("SOURCES_cli", common), ""]
     return "\n".join(head + rules)
 
 

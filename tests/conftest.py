@@ -1,12 +1,44 @@
+import os
+import shutil
+import traceback
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from filelock import FileLock
 
 from jattn.config import Config, load_config
 
 ROOT = Path(__file__).resolve().parent.parent
 CI_CONFIG = ROOT / "configs" / "ci.yaml"
 DEFAULT_CONFIG = ROOT / "configs" / "default.yaml"
+
+
+def shared_once(tmp_path_factory, name: str, build: Callable[[Path], None]) -> Path:
+    """A folder ``build(folder)`` filled once per test session, whatever the number of pytest-xdist
+    workers: the first worker to ask builds it in the session's folder, which every worker
+    shares; the others wait for it and reuse it (pytest-xdist's "making session-scoped fixtures
+    execute only once"). A build that failed fails the other workers at once, not again each.
+    Without xdist: a folder of the session's own."""
+    if os.environ.get("PYTEST_XDIST_WORKER") is None:
+        folder = tmp_path_factory.mktemp(name)
+        build(folder)
+        return folder
+    root = tmp_path_factory.getbasetemp().parent  # popen-gw<N>'s parent: one per session
+    folder, done, failed = root / name, root / f"{name}.done", root / f"{name}.failed"
+    with FileLock(root / f"{name}.lock"):
+        if failed.exists():
+            pytest.fail(f"{name}: its build failed in another worker:\n{failed.read_text()}", pytrace=False)
+        if not done.exists():
+            shutil.rmtree(folder, ignore_errors=True)
+            folder.mkdir()
+            try:
+                build(folder)
+            except BaseException:
+                failed.write_text(traceback.format_exc())
+                raise
+            done.touch()
+    return folder
 
 
 @pytest.fixture(scope="session")
@@ -26,3 +58,10 @@ def ideal_camera(world):
     import dataclasses
 
     return dataclasses.replace(world, camera=dataclasses.replace(world.camera, noise=0.0))
+
+
+def pytest_collection_modifyitems(items):
+    """The tests of the shared ci pipeline first (in their order), the others after: with
+    pytest-xdist's work stealing, the first worker starts building the pipeline at once while
+    the other runs the rest; whoever runs out of work takes over half of the other's queue."""
+    items.sort(key=lambda item: "run_dir" not in getattr(item, "fixturenames", ()))

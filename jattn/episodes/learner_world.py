@@ -158,7 +158,13 @@ class CaregiverFrames:
     """One caregiver at 10 Hz (the reinforcement learner's ``CaregiverStream``): per gaze event
     a new toy becomes interesting; she looks at it with probability ``p_valid``, else at
     another, with her head model's response (latency, turn, dwell, back to Nico), then rests
-    on Nico for ``pause_s``. ``attended`` is her toy while her head is on it, else -1."""
+    on Nico for ``pause_s``. ``attended`` is her toy while her head is on it, else -1.
+
+    She does not respond to Nico, so her events are planned ``BLOCK_EVENTS`` at a time (the
+    draws from ``rng`` in the order one at a time would make them) and the tracker drawn for
+    all their frames at once (one query of its model instead of one per event)."""
+
+    BLOCK_EVENTS = 64
 
     def __init__(self, config: Config, people: People, subject: int, p_valid: float, pause_s: float,
                  noise: np.random.Generator):
@@ -166,29 +172,34 @@ class CaregiverFrames:
         self.p_valid, self.pause_s, self.noise = p_valid, pause_s, noise
         self.interesting = -1
         self.events = 0  # gaze events begun
-        self._frames: list[tuple[np.ndarray, int, int]] = []
+        self._frames: list[tuple[np.ndarray, int, int, bool]] = []  # (..., the event's first frame)
 
     def step(self, rng: np.random.Generator) -> tuple[np.ndarray, int, int]:
         if not self._frames:
-            self._event(rng)
-        return self._frames.pop()
+            self._plan(rng)
+        pose, attended, interesting, first = self._frames.pop()
+        self.events += first
+        return pose, attended, interesting
 
-    def _event(self, rng: np.random.Generator) -> None:
-        self.events += 1
+    def _plan(self, rng: np.random.Generator) -> None:
         toys = range(len(self.people.toys_true_m))
-        fresh = [k for k in toys if k != self.interesting]
-        self.interesting = fresh[int(rng.integers(len(fresh)))]
-        attended = self.interesting
-        if rng.random() >= self.p_valid:
-            others = [k for k in toys if k != self.interesting]
-            attended = others[int(rng.integers(len(others)))]
         subject = self.people.subjects[self.subject]
-        plan = behaviour.plan_response(self.config.caregiver, subject, self.people.heads_m[self.subject],
-                                       self.people.eyes_m[self.subject], self.people.toys_true_m[attended],
-                                       0.0, 0.0, rng)
-        end_s = plan.turns[-1].end_s + self.pause_s
-        times = np.arange(0.0, end_s + 1e-9, FRAME_S)
-        perceived = self.people.trackers[self.subject].observe(plan.directions_at(times), self.noise)
-        on_toy = (times >= plan.rest_s) & (times < plan.leave_s)
-        frames = [(perceived[k], attended if on_toy[k] else -1, self.interesting) for k in range(len(times))]
+        directions, labels = [], []
+        for _ in range(self.BLOCK_EVENTS):
+            fresh = [k for k in toys if k != self.interesting]
+            self.interesting = fresh[int(rng.integers(len(fresh)))]
+            attended = self.interesting
+            if rng.random() >= self.p_valid:
+                others = [k for k in toys if k != self.interesting]
+                attended = others[int(rng.integers(len(others)))]
+            plan = behaviour.plan_response(self.config.caregiver, subject, self.people.heads_m[self.subject],
+                                           self.people.eyes_m[self.subject], self.people.toys_true_m[attended],
+                                           0.0, 0.0, rng)
+            times = np.arange(0.0, plan.turns[-1].end_s + self.pause_s + 1e-9, FRAME_S)
+            directions.append(plan.directions_at(times))
+            on_toy = (times >= plan.rest_s) & (times < plan.leave_s)
+            labels += [(attended if on_toy[k] else -1, self.interesting, k == 0) for k in range(len(times))]
+        perceived = self.people.trackers[self.subject].observe(np.concatenate(directions), self.noise)
+        frames = [(pose, attended, interesting, first)
+                  for pose, (attended, interesting, first) in zip(perceived, labels, strict=True)]
         self._frames = frames[::-1]  # popped from the end: in time order

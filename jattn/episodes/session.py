@@ -1,11 +1,13 @@
-"""Collect-headpose's session: every caregiver in turn, her own set of points and her share of the
-mixed test set, in the one order the ``headpose`` artifact records them.
+"""Collect-headpose's session: Nico's survey of the table, then every caregiver, her own set of
+points and her share of the mixed test set, in the one order the ``headpose`` artifact records
+them. Each caregiver sits in a scene of her own with generators of her own, so caregivers can
+be visited in parallel processes (``jobs``) with the same result.
 
 ``visit`` is that loop, written once: ``collect-headpose`` keeps what it returns, and
 ``jattn video`` walks the same loop again to film some of its episodes -- which is why
 how an episode is run is a parameter (``point``, default ``robot_led.point_for``): the
 video's passes the same arguments on, asking for the episodes it films to be watched.
-The order of draws from the run's generators is the artifact's, so the same config,
+The order of draws from each caregiver's generators is the artifact's, so the same config,
 seed and reach model give the same episodes.
 """
 
@@ -15,6 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from joblib import Parallel, delayed
 
 from jattn.config import Config, SubjectConfig
 from jattn.core.errors import InputError
@@ -69,54 +72,98 @@ def subjects_for(config: Config, only: list[str] | None, rng: np.random.Generato
 
 
 def visit(config: Config, reach_model_arrays: dict[str, np.ndarray], only: list[str] | None = None,
-          progress: Progress = no_progress, point: PointFor = point_for, gui: bool = False) -> Session:
-    """Point for every caregiver (``only``: the named ones) as ``config.collect`` says."""
+          progress: Progress = no_progress, point: PointFor = point_for, gui: bool = False,
+          jobs: int = 1) -> Session:
+    """Point for every caregiver (``only``: the named ones) as ``config.collect`` says.
+
+    Nico surveys the table once; then each caregiver is visited in a scene of her own, with
+    generators of her own (her points and responses, the statistical tracker's noise, the
+    camera's noise), so she can be visited in any process and in any order: ``jobs``
+    processes give the same session as one. ``point`` must be picklable when ``jobs > 1``
+    (``jattn video``'s, which films as it goes, runs in this process: jobs 1)."""
     settings = config.collect
-    rng = generator(config.run.seed, "collect-headpose")
-    people = subjects_for(config, only, rng)
+    people = subjects_for(config, only, generator(config.run.seed, "collect-headpose"))
     mixed_each = even_shares(settings.mixed_test_samples, len(people))
     total = settings.samples_per_subject * len(people) + settings.mixed_test_samples
-    with Scene(config.world, gui=gui, camera_seed=(config.run.seed, "collect-headpose")) as scene:
+    table = survey(config, reach_model_arrays, gui)
+    session = Session(people, table, np.array(table.perceived_m))
+    visits = Parallel(n_jobs=1 if gui else jobs, return_as="generator")(
+        delayed(_visit_one)(config, reach_model_arrays, table, index, subject, mixed_each[index], point, gui)
+        for index, subject in enumerate(people.values()))
+    for name, one in zip(people, visits, strict=True):
+        session.episodes += one.episodes
+        session.seats_m.append(one.seat_m)
+        session.eyes_m.append(one.eyes_m)
+        session.calibration += one.calibration
+        session.rest_speeds_deg_s.append(one.rest_speed_deg_s)
+        session.still_speeds_deg_s.append(one.still_speeds_deg_s)
+        if one.choice is not None:
+            session.choices[name] = one.choice
+        session.face_searches += one.face_searches
+        progress(len(session.episodes), total)
+    return session
+
+
+def survey(config: Config, reach_model_arrays: dict[str, np.ndarray], gui: bool = False) -> Table:
+    """Nico's survey of the table (a look at it, then each toy foveated), in a scene of its own."""
+    with Scene(config.world, gui=gui, camera_seed=(config.run.seed, "collect-headpose/survey")) as scene:
         robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
         robot.pose_arm(np.zeros(6))
-        toys_perceived = robot.perceive_toys()
-        toys_true = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
-        table = Table(toys_perceived, toys_true, scene.true_link_position(f"{config.world.arm}_shoulder_link"))
-        session = Session(people, table, np.array(toys_perceived))
+        perceived = robot.perceive_toys()
+        true = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
+        return Table(perceived, true, scene.true_link_position(f"{config.world.arm}_shoulder_link"))
+
+
+@dataclass
+class _Visit:
+    """What one caregiver's visit gave (``Session`` gathers them in order)."""
+
+    episodes: list[Episode]
+    seat_m: np.ndarray
+    eyes_m: np.ndarray
+    calibration: list[tuple[int, np.ndarray, np.ndarray, TrackerModel]]
+    rest_speed_deg_s: float
+    still_speeds_deg_s: np.ndarray
+    choice: dict | None
+    face_searches: int
+
+
+def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table: Table, index: int,
+               subject: SubjectConfig, mixed_count: int, point: PointFor, gui: bool) -> _Visit:
+    """Caregiver ``index`` seated across the table: engage her, calibrate (statistical mode),
+    learn how still she looks, then her own points and her share of the mixed test set."""
+    settings, seed = config.collect, config.run.seed
+    rng = generator(seed, f"collect-headpose/subject/{index}")
+    with Scene(config.world, gui=gui, camera_seed=(seed, f"collect-headpose/subject/{index}")) as scene:
+        robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
+        robot.pose_arm(np.zeros(6))
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
-        # Statistical mode: the tracker's noise from a generator of its own, so that every
-        # draw of the world (toys, responses) is the rendered mode's on the same seed.
-        noise = generator(config.run.seed, "collect-headpose/tracker")
-        episodes = session.episodes
-        for index, (name, subject) in enumerate(people.items()):
-            audience = engage(robot, person, behaviour.seat(config.caregiver, subject))
-            session.seats_m.append(audience.head_m)
-            session.eyes_m.append(audience.eyes_m)
-            statistical = None
-            if settings.perception == "statistical":
-                tracker, truth, tracked = calibrate(robot, audience, table, settings.calibration_frames,
-                                                    settings.calibration_neighbours, noise)
-                statistical = (tracker, noise)
-                session.calibration.append((index, truth, tracked, tracker))
-            # Her sway while she sits still, from a generator of its own: the session's draws
-            # (toys, responses) stay those of a robot with a fixed threshold.
-            still_rng = generator(config.run.seed, f"collect-headpose/still/{index}")
-            audience = watch_still(robot, audience, still_rng, statistical)
-            session.rest_speeds_deg_s.append(audience.rest_speed_deg_s)
-            session.still_speeds_deg_s.append(audience.still_speeds_deg_s)
-            if settings.toy_choice == "uniform" and settings.stop == "fixed":  # the paper's protocol
-                for _ in range(settings.samples_per_subject):
-                    episodes.append(point(robot, audience, table, subject, config, rng, index, 0, statistical))
-                    progress(len(episodes), total)
-            else:
-                own, session.choices[name] = _choose_and_point(
-                    robot, audience, table, subject, config, rng, index, statistical, point)
-                episodes += own
-            for _ in range(mixed_each[index]):  # the mixed test set: toys at random, whatever the policy
-                episodes.append(point(robot, audience, table, subject, config, rng, index, 1, statistical))
-            progress(len(episodes), total)
-        session.face_searches = robot.face.searches
-    return session
+        audience = engage(robot, person, behaviour.seat(config.caregiver, subject))
+        seat_m, eyes_m = audience.head_m, audience.eyes_m
+        statistical, calibration = None, []
+        if settings.perception == "statistical":
+            # The tracker's noise from a generator of its own, so that every draw of the world
+            # (toys, responses) is the rendered mode's on the same seed.
+            noise = generator(seed, f"collect-headpose/tracker/{index}")
+            tracker, truth, tracked = calibrate(robot, audience, table, settings.calibration_frames,
+                                                settings.calibration_neighbours, noise)
+            statistical = (tracker, noise)
+            calibration.append((index, truth, tracked, tracker))
+        # Her sway while she sits still, from a generator of its own: the session's draws
+        # (toys, responses) stay those of a robot with a fixed threshold.
+        still_rng = generator(seed, f"collect-headpose/still/{index}")
+        audience = watch_still(robot, audience, still_rng, statistical)
+        choice = None
+        if settings.toy_choice == "uniform" and settings.stop == "fixed":  # the paper's protocol
+            episodes = [point(robot, audience, table, subject, config, rng, index, 0, statistical)
+                        for _ in range(settings.samples_per_subject)]
+        else:
+            episodes, choice = _choose_and_point(robot, audience, table, subject, config, rng, index,
+                                                 statistical, point)
+        for _ in range(mixed_count):  # the mixed test set: toys at random, whatever the policy
+            episodes.append(point(robot, audience, table, subject, config, rng, index, 1, statistical))
+        return _Visit(episodes, seat_m, eyes_m, calibration, audience.rest_speed_deg_s,
+                      audience.still_speeds_deg_s, choice, robot.face.searches)
 
 
 def _choose_and_point(robot: Robot, audience, table: Table, subject: SubjectConfig, config: Config,

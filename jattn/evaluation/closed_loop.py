@@ -8,7 +8,8 @@ Nico tracks her head at 10 Hz from the rendered images until it settles
 pose through her network, takes the nearest perceived toy, foveates it and points at
 it (model only, as when collecting). Success: that toy is the one she looked at.
 How well Nico's head centres the toy and whether an observer would read the point
-as that toy are scored with the simulator, beside it.
+as that toy are scored with the simulator, beside it. Each caregiver's trials run in a
+scene of her own, so caregivers run in parallel processes with the same trials.
 """
 
 from __future__ import annotations
@@ -16,11 +17,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from joblib import Parallel, delayed
 
 from jattn.artifacts.rbfn import MIXED
 from jattn.config import Config, SubjectConfig
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
+from jattn.core.seeding import generator
 from jattn.episodes.audience import Audience, engage
 from jattn.episodes.caregiver_led import watch_her
 from jattn.episodes.robot_led import Watcher
@@ -47,26 +50,38 @@ class Trial:
 
 
 def run(config: Config, arrays: dict[str, np.ndarray], networks: dict[str, RBFNetworkRegressor],
-        reach_model_arrays: dict[str, np.ndarray], trials_per_subject: int, rng: np.random.Generator,
+        reach_model_arrays: dict[str, np.ndarray], trials_per_subject: int, jobs: int = 1,
         progress: Progress = no_progress) -> list[Trial]:
     """``trials_per_subject`` trials with each subject of a headpose artifact's ``arrays``,
-    subject k answered by ``networks[name_k]`` (and, beside it, by ``networks[MIXED]``)."""
+    subject k answered by ``networks[name_k]`` (and, beside it, by ``networks[MIXED]``). Each
+    subject sits in a scene of her own with generators of her own (``evaluate/closed-loop/k``),
+    so subjects run in ``jobs`` processes with the same trials as in one."""
     names = [str(name) for name in arrays["subject_names"]]
-    toys_perceived, toys_true = arrays["toy_perceived_m"], arrays["toy_true_m"]
     trials: list[Trial] = []
-    total = trials_per_subject * len(names)
-    with Scene(config.world, camera_seed=(config.run.seed, "evaluate/closed-loop")) as scene:
+    runs = Parallel(n_jobs=jobs, return_as="generator")(
+        delayed(_subject_trials)(config, arrays, (networks[name], networks[MIXED]), reach_model_arrays, k,
+                                 trials_per_subject)
+        for k, name in enumerate(names))
+    for done in runs:
+        trials += done
+        progress(len(trials), trials_per_subject * len(names))
+    return trials
+
+
+def _subject_trials(config: Config, arrays: dict[str, np.ndarray],
+                    networks: tuple[RBFNetworkRegressor, RBFNetworkRegressor],
+                    reach_model_arrays: dict[str, np.ndarray], k: int, count: int) -> list[Trial]:
+    """Subject ``k``'s trials, in a scene of her own."""
+    purpose = f"evaluate/closed-loop/{k}"
+    rng = generator(config.run.seed, purpose)
+    with Scene(config.world, camera_seed=(config.run.seed, purpose)) as scene:
         robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
         shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
-        for k, name in enumerate(names):
-            subject = behaviour.subject_from_arrays(arrays, k)
-            audience = engage(robot, person, arrays["subject_seat_m"][k])
-            for _ in range(trials_per_subject):
-                trials.append(trial(robot, audience, subject, k, (networks[name], networks[MIXED]),
-                                    toys_perceived, toys_true, shoulder, config, rng)[0])
-                progress(len(trials), total)
-    return trials
+        subject = behaviour.subject_from_arrays(arrays, k)
+        audience = engage(robot, person, arrays["subject_seat_m"][k])
+        return [trial(robot, audience, subject, k, networks, arrays["toy_perceived_m"], arrays["toy_true_m"],
+                      shoulder, config, rng)[0] for _ in range(count)]
 
 
 def trial(robot: Robot, audience: Audience, subject: SubjectConfig, k: int,

@@ -26,6 +26,11 @@ from jattn.world.nico.model import Gaze
 from jattn.world.scene import Scene
 
 EYES = ("left", "right")
+# A ball looked for where Nico expects it is searched in a window of each eye: the ball's
+# expected image radius twice over, plus this margin, on each side of where it should be. A
+# ball the window does not hold whole (not there, or cut by the window's edge) is searched
+# for again in the whole images, so the window changes the cost, never what can be seen.
+FOVEA_MARGIN_PX = 8
 
 
 @dataclass(frozen=True)
@@ -51,6 +56,7 @@ class Robot:
         # Reaching and watching: eyes pitched down, the neck does the rest (``look_at``).
         self.base_gaze = Gaze().turned(eye_pitch=config.point.eye_pitch_deg)
         self.face = FaceTracker(self)
+        self._cameras: tuple[tuple, tuple[PinholeCamera, ...]] | None = None  # (eye views, their cameras)
 
     # --- looking and seeing ----------------------------------------------------------------
 
@@ -75,8 +81,12 @@ class Robot:
         return looks
 
     def cameras(self) -> tuple[PinholeCamera, PinholeCamera]:
-        """Both eyes' camera models as the head is turned now (left, right)."""
-        left, right = (PinholeCamera.of_view(self.scene.eye_view(side)) for side in EYES)
+        """Both eyes' camera models as the head is turned now (left, right); made again only
+        when the scene's eye views are (after the head turned)."""
+        views = tuple(self.scene.eye_view(side) for side in EYES)
+        if self._cameras is None or any(map(lambda was, now: was is not now, self._cameras[0], views)):
+            self._cameras = (views, tuple(PinholeCamera.of_view(view) for view in views))
+        left, right = self._cameras[1]
         return left, right
 
     def eyes_centre_m(self) -> np.ndarray:
@@ -96,15 +106,46 @@ class Robot:
         return {name: locate_ball((hsv[0], hsv[1]), cameras, hue_of(rgb), radius_m)
                 for name, (rgb, radius_m) in balls.items()}
 
-    def see_ball(self, rgb: tuple[float, ...], radius_m: float) -> Sighting:
-        """Stereo vision looking for a ball of this colour and size in both eyes' images."""
+    def see_ball(self, rgb: tuple[float, ...], radius_m: float, near_m: np.ndarray | None = None) -> Sighting:
+        """Stereo vision looking for a ball of this colour and size in both eyes' images; with
+        ``near_m`` (where Nico expects it, robot frame) first in a window around it per eye."""
+        if near_m is not None:
+            sighting = self._see_ball_in_windows(rgb, radius_m, np.asarray(near_m, dtype=float))
+            if sighting is not None:
+                return sighting
         return self.see_balls({"ball": (rgb, radius_m)})["ball"]
 
-    def see_hand(self, images: list[np.ndarray] | None = None) -> Sighting:
+    def _see_ball_in_windows(self, rgb: tuple[float, ...], radius_m: float,
+                             near_m: np.ndarray) -> Sighting | None:
+        """The ball located in each eye's window around ``near_m``, rendered through the same
+        pinhole camera with its frustum cut to the window (``Scene.window_view``); None if a
+        window does not show the whole ball (then the whole images are searched)."""
+        hsv, cameras = [], []
+        for side, camera in zip(EYES, self.cameras(), strict=True):
+            uv, depth = camera.project(near_m)
+            distance = float(np.linalg.norm(near_m - camera.centre_robot))
+            if not (depth[0] > 0 and distance > radius_m and np.all(np.isfinite(uv))):
+                return None
+            focal = float(np.sqrt(camera.K[0, 0] * camera.K[1, 1]))
+            half = int(np.ceil(2 * focal * radius_m / distance)) + FOVEA_MARGIN_PX
+            size = (min(2 * half, camera.width_px), min(2 * half, camera.height_px))
+            corner = tuple(int(np.clip(round(centre) - half, 0, full - side_px))
+                           for centre, full, side_px in zip(uv[0], (camera.width_px, camera.height_px), size,
+                                                            strict=True))
+            view = self.scene.window_view(side, corner, size)
+            hsv.append(to_hsv(self.scene.render_view(view)))
+            cameras.append(PinholeCamera.of_view(view))
+        sighting = locate_ball((hsv[0], hsv[1]), (cameras[0], cameras[1]), hue_of(rgb), radius_m)
+        return sighting if sighting.seen else None
+
+    def see_hand(self, images: list[np.ndarray] | None = None, near_m: np.ndarray | None = None) -> Sighting:
         """Where the eyes see Nico's own (configured) hand, as it is posed now (in ``images``,
-        else rendered now)."""
+        else rendered now; with ``near_m``, where Nico's forward model expects it, first in a
+        window around that)."""
         marker, arm = self.config.world.hand_marker, self.config.world.arm
         rgb = marker.right_rgb if arm == "right" else marker.left_rgb
+        if images is None and near_m is not None:
+            return self.see_ball(rgb, marker.radius_m, near_m)
         return self.see_balls({"hand": (rgb, marker.radius_m)}, images)["hand"]
 
     def perceive_toys(self) -> list[np.ndarray]:
@@ -121,17 +162,17 @@ class Robot:
                 raise InputError(f"world.toys.{name}: Nico cannot see this toy ({first.reason}) when "
                                  "looking at the table (point.table_gaze); move it")
             self.look_at(first.position)
-            second = self._see_toy(toy)
+            second = self._see_toy(toy, first.position)
             positions.append((second if second.seen else first).position)
         return positions
 
     def locate_toy(self, index: int, near_m: np.ndarray) -> Sighting:
         """Look at toy ``index`` where it was last seen (``near_m``) and locate it by stereo."""
         self.look_at(near_m)
-        return self._see_toy(list(self.config.world.toys.values())[index])
+        return self._see_toy(list(self.config.world.toys.values())[index], near_m)
 
-    def _see_toy(self, toy: ToyConfig) -> Sighting:
-        return self.see_ball(toy.rgb, toy.radius_m)
+    def _see_toy(self, toy: ToyConfig, near_m: np.ndarray | None = None) -> Sighting:
+        return self.see_ball(toy.rgb, toy.radius_m, near_m)
 
     # --- the arm ---------------------------------------------------------------------------
 
@@ -157,7 +198,9 @@ class Robot:
             self.scene.set_arm(theta)
             if paced:
                 self.scene.frame()  # a controller step is one 10 Hz frame
-            return self.see_hand().position if seeing else None
+            if not seeing:
+                return None
+            return self.see_hand(near_m=self.arm.model.predict(theta)[0]).position
         return move
 
     # --- a face ------------------------------------------------------------------------------

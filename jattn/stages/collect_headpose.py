@@ -1,7 +1,8 @@
 """``collect-headpose``: Nico points at toys and records where the caregiver's head turns (III-B).
 
 Nico first surveys the table for the toys (a look at the table, then each one
-foveated) and finds each caregiver's face in its own images. Per episode, as in
+foveated) and finds each caregiver's face in its own images. Caregivers are visited in
+parallel processes (``--jobs``), each in a scene of her own (``episodes/session``). Per episode, as in
 the paper: Nico looks down at a toy and records its position (stereo vision, this
 episode's), looks back at the caregiver, points with the trained model and no
 visual feedback (signalling start, arm stopped, and -- after ``hold_s`` --
@@ -24,6 +25,7 @@ episode for episode.
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
@@ -43,13 +45,15 @@ SCHEMA = "jattn.headpose/3"  # 3: latencies, not delays, per subject; per-episod
 
 
 def run(config: Config, reach_model: Artifact, only: list[str] | None = None, gui: bool = False,
-        progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
+        jobs: int | None = None, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
     began = time.perf_counter()
-    session = visit(config, reach_model.arrays, only, progress, gui=gui)
+    jobs = jobs or min(2, os.cpu_count() or 1)
+    session = visit(config, reach_model.arrays, only, progress, gui=gui, jobs=jobs)
     people, calibration = list(session.people), session.calibration
     arrays, metrics = _summarise(session.episodes, people, config, session.table,
                                  time.perf_counter() - began)
     metrics["face_searches"] = session.face_searches
+    metrics["jobs"] = jobs  # realtime_factor is per wall second with this many processes
     # Nico's threshold for "still", per caregiver (learned while she sat still, or the fixed one).
     metrics["stillness"] = config.collect.stillness
     metrics["rest_speed_deg_s_by_subject"] = {name: float(v) for name, v in

@@ -15,9 +15,11 @@ per-subject networks (``evaluation/closed_loop.py``); Fig. 7 its mixed network.
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
+from joblib import Parallel, delayed
 
 from jattn.artifacts import Artifact
 from jattn.artifacts.headpose import Samples, extraction_frame, mixed_training_rows
@@ -42,15 +44,16 @@ SUMMARY = ("same_subject_accuracy", "cross_subject_accuracy", "mixed_accuracy", 
 
 
 def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifact | None,
-        progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
+        jobs: int | None = None, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
     settings = config.evaluate
+    jobs = jobs or min(2, os.cpu_count() or 1)
     samples = Samples.from_arrays(headpose.arrays)
     check_sizes(samples, settings.same_subject_train, settings.same_subject_test,
                 config.rbfn.mixed_train_samples)
     subjects = len(samples.subject_names)
     steps = settings.repeats + 1 + settings.closed_loop_trials * subjects
     began = time.perf_counter()
-    arrays = _protocols(config, samples, lambda done: progress(done, steps))
+    arrays = _protocols(config, samples, jobs, lambda done: progress(done, steps))
     protocols_s = time.perf_counter() - began
 
     from_file = headpose.metrics.get("source") == "file"  # import-headpose: no simulator behind it
@@ -83,8 +86,7 @@ def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifac
 
     began_loop = time.perf_counter()
     trials = [] if from_file else closed_loop.run(
-        config, headpose.arrays, networks, reach_model.arrays, settings.closed_loop_trials,
-        generator(config.run.seed, "evaluate/closed-loop"),
+        config, headpose.arrays, networks, reach_model.arrays, settings.closed_loop_trials, jobs,
         lambda done, _total: progress(settings.repeats + 1 + done, steps))
     arrays.update(closed_loop.summarise(trials))
     loop_s = time.perf_counter() - began_loop
@@ -124,31 +126,44 @@ def _shortfall_deg(arrays: dict[str, np.ndarray]) -> dict[str, float]:
     return shortfall
 
 
-def _protocols(config: Config, samples: Samples, progress) -> dict[str, np.ndarray]:
+def _protocols(config: Config, samples: Samples, jobs: int, progress) -> dict[str, np.ndarray]:
+    """Every protocol's accuracies over ``evaluate.repeats`` fresh splits; each repeat has its
+    own generator, so repeats run in ``jobs`` processes with the same scores as in one."""
+    repeats = config.evaluate.repeats
+    scores: dict[str, list[np.ndarray]] = {}
+    runs = Parallel(n_jobs=jobs, return_as="generator")(
+        delayed(_repeat)(config, samples, r) for r in range(repeats))
+    for r, one in enumerate(runs):
+        for name, values in one.items():
+            scores.setdefault(name, []).append(values)
+        progress(r + 1)
+    return {f"accuracy_{name}": np.array(values) for name, values in scores.items()}
+
+
+def _repeat(config: Config, samples: Samples, r: int) -> dict[str, np.ndarray]:
+    """One repeat of the three protocols: (methods, subjects[, subjects]) accuracies per protocol."""
     settings = config.evaluate
-    repeats, subjects, methods = settings.repeats, len(samples.subject_names), len(METHODS)
+    subjects, methods = len(samples.subject_names), len(METHODS)
     scores = {}
     for scored in ("", "_vs_attended"):
-        scores[f"same_subject{scored}"] = np.zeros((repeats, methods, subjects))
-        scores[f"cross_subject{scored}"] = np.full((repeats, methods, subjects, subjects), np.nan)
-        scores[f"mixed{scored}"] = np.zeros((repeats, methods))
+        scores[f"same_subject{scored}"] = np.zeros((methods, subjects))
+        scores[f"cross_subject{scored}"] = np.full((methods, subjects, subjects), np.nan)
+        scores[f"mixed{scored}"] = np.zeros(methods)
     own = [samples.own_rows(k) for k in range(subjects)]
-    for r in range(repeats):
-        rng = generator(config.run.seed, f"evaluate/repeat-{r}")
-        for k in range(subjects):
-            train, test = same_subject_split(samples, k, settings.same_subject_train,
-                                             settings.same_subject_test, rng)
-            for m, predict in enumerate(_classifiers(config, samples, train, rng)):
-                _score(scores, "same_subject", (r, m, k), predict, samples, test)
-                for other in range(subjects):
-                    if other != k:
-                        _score(scores, "cross_subject", (r, m, k, other), predict, samples, own[other])
-        train = mixed_training_rows(samples, config.rbfn.mixed_train_samples, rng)
-        test = rng.choice(samples.mixed_test_rows(), size=len(samples.mixed_test_rows()))
+    rng = generator(config.run.seed, f"evaluate/repeat-{r}")
+    for k in range(subjects):
+        train, test = same_subject_split(samples, k, settings.same_subject_train,
+                                         settings.same_subject_test, rng)
         for m, predict in enumerate(_classifiers(config, samples, train, rng)):
-            _score(scores, "mixed", (r, m), predict, samples, test)
-        progress(r + 1)
-    return {f"accuracy_{name}": values for name, values in scores.items()}
+            _score(scores, "same_subject", (m, k), predict, samples, test)
+            for other in range(subjects):
+                if other != k:
+                    _score(scores, "cross_subject", (m, k, other), predict, samples, own[other])
+    train = mixed_training_rows(samples, config.rbfn.mixed_train_samples, rng)
+    test = rng.choice(samples.mixed_test_rows(), size=len(samples.mixed_test_rows()))
+    for m, predict in enumerate(_classifiers(config, samples, train, rng)):
+        _score(scores, "mixed", (m,), predict, samples, test)
+    return scores
 
 
 def _classifiers(config: Config, samples: Samples, rows: np.ndarray, rng: np.random.Generator):

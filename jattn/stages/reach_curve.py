@@ -7,14 +7,17 @@ budget the forward model of ``curve.family`` is fitted afresh -- ``rbf_ard``
 needs no cross-validation; ``rbf`` re-chooses its width and ridge from the
 ``forward_model`` grid by CV -- then scored on the same fresh poses and
 reaching targets as every other budget. (Cross-validating the evidence-tuned
-net as train-reach does would cost minutes per seed at 480 samples.)
+net as train-reach does would cost minutes per seed at 480 samples.) Seeds run in
+parallel processes (``--jobs``).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import os
 
 import numpy as np
+from joblib import Parallel, delayed
 
 from jattn.config import Config
 from jattn.core.progress import Progress, no_progress
@@ -31,35 +34,53 @@ SCHEMA = "jattn.reach_curve/1"
 ERRORS = ("fk_error_mm_median", "reach_error_mm_median", "reach_error_mm_median_open_loop")
 
 
-def run(config: Config, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
-    """Errors (seeds x budgets) of the forward model and of reaching with and without vision."""
+def run(config: Config, jobs: int | None = None,
+        progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
+    """Errors (seeds x budgets) of the forward model and of reaching with and without vision.
+    Seeds run in ``jobs`` processes, each with generators and a scene of its own: the same
+    curve whatever the number."""
     settings = config.curve
     budgets = np.array(sorted(set(settings.budgets)))
     lower, upper = babble_ranges_rad(config.babble, arm_joints(config.world.arm))
     rng = generator(config.run.seed, "reach-curve")
-    results = {key: np.zeros((settings.seeds, len(budgets))) for key in ERRORS}
-    steps = settings.seeds * (len(budgets) + 1)
     with Scene(config.world) as scene:  # scored as train-reach scores: the head at the last look
         Robot(scene, config).babbling_looks()
         fresh, fresh_truth = random_poses(scene, config.forward_model.fresh_poses, lower, upper, rng)
-    with Scene(config.world, camera_seed=(config.run.seed, "reach-curve")) as scene:
-        robot = Robot(scene, config)
         _, targets = random_poses(scene, settings.reach_targets, lower, upper, rng)
-        for seed_index in range(settings.seeds):
-            data = _babble(config, int(budgets[-1]), config.run.seed + 1000 + seed_index)
-            progress(seed_index * (len(budgets) + 1) + 1, steps)
-            for column, budget in enumerate(budgets):
-                angles, hands = np.array(data.joint_angles[:budget]), np.array(data.hand_seen_m[:budget])
-                robot.arm = Arm(_fit(angles, hands, Scaling.fit_range(lower, upper), config, rng),
-                                lower, upper)
-                fk_mm = np.linalg.norm(robot.arm.model.predict(fresh) - fresh_truth, axis=1) * 1000
-                results["fk_error_mm_median"][seed_index, column] = np.median(fk_mm)
-                for key, seeing in ((ERRORS[1], True), (ERRORS[2], False)):
-                    results[key][seed_index, column] = _reach_error_mm(robot, targets, seeing)
-                progress(seed_index * (len(budgets) + 1) + column + 2, steps)
+    jobs = min(jobs or min(2, os.cpu_count() or 1), settings.seeds)
+    rows = Parallel(n_jobs=jobs, return_as="generator")(
+        delayed(_seed_row)(config, budgets, seed_index, (fresh, fresh_truth), targets)
+        for seed_index in range(settings.seeds))
+    results = {key: np.zeros((settings.seeds, len(budgets))) for key in ERRORS}
+    for seed_index, row in enumerate(rows):
+        for key in ERRORS:
+            results[key][seed_index] = row[key]
+        progress(seed_index + 1, settings.seeds)
     metrics = {f"{key}_at_{int(b)}": float(np.median(results[key][:, i]))
                for key in results for i, b in enumerate(budgets)}
+    metrics["jobs"] = jobs
     return {"budgets": budgets, **results}, metrics
+
+
+def _seed_row(config: Config, budgets: np.ndarray, seed_index: int, fresh: tuple[np.ndarray, np.ndarray],
+              targets: np.ndarray) -> dict[str, np.ndarray]:
+    """One babbling seed: its largest budget babbled once, a model fitted at every budget (of
+    its first N samples) and scored on the fresh poses and the reaching targets."""
+    lower, upper = babble_ranges_rad(config.babble, arm_joints(config.world.arm))
+    seed = config.run.seed + 1000 + seed_index
+    data = _babble(config, int(budgets[-1]), seed)
+    rng = generator(config.run.seed, f"reach-curve/seed-{seed_index}")
+    row = {key: np.zeros(len(budgets)) for key in ERRORS}
+    with Scene(config.world, camera_seed=(config.run.seed, f"reach-curve/seed-{seed_index}")) as scene:
+        robot = Robot(scene, config)
+        for column, budget in enumerate(budgets):
+            angles, hands = np.array(data.joint_angles[:budget]), np.array(data.hand_seen_m[:budget])
+            robot.arm = Arm(_fit(angles, hands, Scaling.fit_range(lower, upper), config, rng), lower, upper)
+            fk_mm = np.linalg.norm(robot.arm.model.predict(fresh[0]) - fresh[1], axis=1) * 1000
+            row["fk_error_mm_median"][column] = np.median(fk_mm)
+            for key, seeing in ((ERRORS[1], True), (ERRORS[2], False)):
+                row[key][column] = _reach_error_mm(robot, targets, seeing)
+    return row
 
 
 def _babble(config: Config, samples: int, seed: int) -> Babbling:

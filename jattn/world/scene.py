@@ -74,6 +74,7 @@ class Scene:
         self._next_frame_s = 0.0
         self.frames = 0  # simulated time, in 10 Hz frames
         self._exposures: tuple[int, np.random.Generator] | None = None  # (frame, its noise)
+        self._eye_views: dict[str, EyeView] = {}  # as the head is turned now (``set_gaze`` clears)
 
     def __enter__(self) -> Scene:
         self._p, self._client = connect(self.gui)
@@ -124,6 +125,7 @@ class Scene:
 
     def set_gaze(self, gaze: Gaze) -> None:
         """Pose the 7 head/eye joints (clipped to the limits)."""
+        self._eye_views = {}  # the eyes move only with these joints (the arms hang off the torso)
         for spec, degrees in zip(nico.HEAD_JOINTS, gaze.degrees, strict=True):
             angle = np.radians(degrees)
             angle = float(np.clip(angle, spec.lower_rad, spec.upper_rad))
@@ -185,8 +187,11 @@ class Scene:
         """The current view of the ``"left"`` or ``"right"`` eye camera.
 
         The camera sits at the eye's centre and looks along the eye link's +X;
-        its pose follows the head and eye joints.
+        its pose follows the head and eye joints (computed once per gaze: tracking asks for it
+        several times a frame).
         """
+        if side in self._eye_views:
+            return self._eye_views[side]
         state = self._p.getLinkState(self.robot, self._links[f"{side}_eye"],
                                      computeForwardKinematics=True, physicsClientId=self._client)
         position = np.array(state[4])
@@ -197,8 +202,9 @@ class Scene:
         cv_from_world[:3, :3] = rows
         cv_from_world[:3, 3] = -rows @ position
         view_gl = np.diag([1.0, -1.0, -1.0, 1.0]) @ cv_from_world
-        return EyeView(view_gl, self._projection_gl, self.config.camera.width_px,
-                       self.config.camera.height_px)
+        self._eye_views[side] = EyeView(view_gl, self._projection_gl, self.config.camera.width_px,
+                                        self.config.camera.height_px)
+        return self._eye_views[side]
 
     def render(self, view_gl: np.ndarray, projection_gl: np.ndarray, width_px: int,
                height_px: int) -> np.ndarray:

@@ -1,3 +1,4 @@
+import functools
 import inspect
 
 import numpy as np
@@ -23,6 +24,7 @@ def _caregiver(rng: np.random.Generator, noise: float = 0.01, confused: float = 
     return point
 
 
+@functools.cache  # uniform's count, the reference of every policy, is counted once
 def _points_at_b(policy: str) -> int:
     """Nico's points at B over five seeds of 60 points each, B read wrong half the time."""
     total = 0

@@ -10,10 +10,11 @@ from jattn.stages import active, collect_headpose
 from tests.stages.conftest import CI
 
 
-def test_the_policies_are_scored_on_the_same_trials_and_the_stop_is_recorded(run_dir, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    assert main(["active", *CI]) == 0
-    result = load_artifact(run_dir, "active", active.SCHEMA)
+def test_the_policies_are_scored_on_the_same_trials_and_the_stop_is_recorded(own_run):
+    # Nico's statistical tracker calibrated on 50 frames per caregiver (the ci run's: 200): the
+    # policies, their scoring and the stop are tested here, not the tracker.
+    assert main(["active", *CI, "--set", "collect.calibration_frames=50"]) == 0
+    result = load_artifact(own_run, "active", active.SCHEMA)
     arrays, metrics = result.arrays, result.metrics
     # configs/ci.yaml: seed 0, uniform and margin, 12 points per caregiver, checkpoints 6 and 12.
     assert arrays["same_uniform"].shape == (1, 5, 2) and arrays["mixed_margin"].shape == (1, 2)
@@ -51,22 +52,23 @@ def test_the_policies_are_scored_on_the_same_trials_and_the_stop_is_recorded(run
                 if points["seeds_reached"] and uniform["seeds_reached"]:
                     assert np.isclose(factor["mean"], uniform["mean"] / points["mean"])
     assert not any(key.startswith("samples_to_uniform") for key in metrics)  # the plateau reading is gone
-    assert (run_dir / "figures" / "active_curve.png").read_bytes()[:4] == b"\x89PNG"
+    assert (own_run / "figures" / "active_curve.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def test_collect_headpose_chooses_toys_and_stops_by_its_estimate(run_dir, monkeypatch, tmp_path):
-    monkeypatch.chdir(run_dir.parent.parent)
-    chosen = run_dir.parent / "chosen"
+def test_collect_headpose_chooses_toys_and_stops_by_its_estimate(own_run, tmp_path):
+    chosen = own_run.parent / "chosen"
     chosen.mkdir(exist_ok=True)
     for name in ("babble", "reach_model", "pointing"):
         for suffix in (".npz", ".yaml"):
-            shutil.copy(run_dir / f"{name}{suffix}", chosen / f"{name}{suffix}")
-    assert main(["collect-headpose", *CI, "--run", "chosen", "--set", "collect.toy_choice=balanced",
-                 "--set", "collect.stop=estimate", "--set", "collect.choice.min_samples=6",
-                 "--set", "collect.choice.patience=2"]) == 0
+            shutil.copy(own_run / f"{name}{suffix}", chosen / f"{name}{suffix}")
+    # Two of the ci run's five caregivers, of two styles: each is chosen for and stopped on her own.
+    assert main(["collect-headpose", *CI, "--run", "chosen", "--subjects", "M,P",
+                 "--set", "collect.toy_choice=balanced", "--set", "collect.stop=estimate",
+                 "--set", "collect.choice.min_samples=6", "--set", "collect.choice.patience=2"]) == 0
     result = load_artifact(chosen, "headpose", collect_headpose.SCHEMA)
     record = result.metrics["toy_choice"]
     assert record["policy"] == "balanced" and record["stop"] == "estimate"
+    assert list(record["subjects"]) == ["M", "P"]
     split, subject = result.arrays["split"], result.arrays["subject"]
     for index, (name, one) in enumerate(record["subjects"].items()):
         own = np.sum((split == 0) & (subject == index))
@@ -74,8 +76,7 @@ def test_collect_headpose_chooses_toys_and_stops_by_its_estimate(run_dir, monkey
     assert np.sum(split == 1) == 10  # the mixed test set is never chosen or cut
 
 
-def test_a_policy_with_a_learned_extraction_is_refused(run_dir, monkeypatch, capsys):
-    monkeypatch.chdir(run_dir.parent.parent)
+def test_a_policy_with_a_learned_extraction_is_refused(own_run, capsys):
     assert main(["collect-headpose", *CI, "--set", "collect.toy_choice=margin",
                  "--set", "collect.extraction=learned"]) == 2
     err = capsys.readouterr().err.strip().splitlines()

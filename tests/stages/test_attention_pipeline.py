@@ -9,7 +9,6 @@ from jattn.artifacts import load_artifact
 from jattn.artifacts.rbfn import MIXED, training_rows
 from jattn.cli import main
 from jattn.config import load_config
-from jattn.core.seeding import generator
 from jattn.evaluation import closed_loop
 from jattn.learning.attention import networks_from_arrays
 from jattn.learning.rbfn import RBFNetworkRegressor
@@ -65,36 +64,32 @@ def test_evaluation_metrics_agree_with_its_arrays_and_the_report_states_them(run
     assert (run_dir / "figures" / "fig7.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def test_train_rbfn_and_evaluate_give_the_same_bytes_again(run_dir, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    again = run_dir.parent / "again"
-    shutil.copytree(run_dir, again)
+def test_train_rbfn_and_evaluate_give_the_same_bytes_again(own_run):
+    again = own_run.parent / "again"
+    shutil.copytree(own_run, again)
     for stage, name in (("train-rbfn", "rbfn"), ("evaluate", "evaluation")):
         assert main([stage, "--config", str(CI_CONFIG), "--run", "again", "--quiet"]) == 0
-        assert (again / f"{name}.npz").read_bytes() == (run_dir / f"{name}.npz").read_bytes()
+        assert (again / f"{name}.npz").read_bytes() == (own_run / f"{name}.npz").read_bytes()
 
 
-def test_evaluate_refuses_a_subject_too_small_for_the_split(run_dir, capsys, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    before = (run_dir / "evaluation.npz").stat().st_mtime_ns
+def test_evaluate_refuses_a_subject_too_small_for_the_split(own_run, capsys):
+    before = (own_run / "evaluation.npz").stat().st_mtime_ns
     assert main(["evaluate", *CI, "--set", "evaluate.same_subject_train=9"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "subject 'M' has 10 valid samples" in err[0]
     assert "collect.samples_per_subject" in err[0]
-    assert (run_dir / "evaluation.npz").stat().st_mtime_ns == before
+    assert (own_run / "evaluation.npz").stat().st_mtime_ns == before
 
 
-def test_train_rbfn_refuses_a_mixed_set_larger_than_the_own_sets_allow(run_dir, capsys, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    before = (run_dir / "rbfn.npz").stat().st_mtime_ns
+def test_train_rbfn_refuses_a_mixed_set_larger_than_the_own_sets_allow(own_run, capsys):
+    before = (own_run / "rbfn.npz").stat().st_mtime_ns
     assert main(["train-rbfn", *CI, "--set", "rbfn.mixed_train_samples=60"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "subject 'M' has 10 valid samples, fewer than its 12" in err[0]
-    assert (run_dir / "rbfn.npz").stat().st_mtime_ns == before
+    assert (own_run / "rbfn.npz").stat().st_mtime_ns == before
 
 
-def test_evaluate_refuses_data_from_another_caregiver_model(run_dir, capsys, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
+def test_evaluate_refuses_data_from_another_caregiver_model(own_run, capsys):
     assert main(["evaluate", *CI, "--set", "caregiver.turn_spread=0.2"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "another `caregiver` config section" in err[0]
@@ -133,7 +128,7 @@ def test_closed_loop_succeeds_every_time_with_a_noiseless_caregiver(run_dir):
     networks[MIXED] = RBFNetworkRegressor(spread=0.1, goal=1e-5).fit(
         np.concatenate(everyone), np.tile(np.repeat(toys, 8, axis=0), (len(everyone), 1)))
     model = load_artifact(run_dir, "reach_model", train_reach.SCHEMA).arrays
-    trials = closed_loop.run(config, arrays, networks, model, 3, generator(1, "test"))
+    trials = closed_loop.run(config, arrays, networks, model, 3)
     assert len(trials) == 15
     assert all(trial.selected == trial.looked_at for trial in trials)
     assert all(trial.selected_mixed == trial.looked_at for trial in trials)  # seats a few cm apart

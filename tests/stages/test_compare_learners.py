@@ -12,11 +12,14 @@ from jattn.figures import learners_report
 from jattn.stages import compare_learners, tune_learners
 from tests.stages.conftest import CI
 
+# Nico's statistical tracker calibrated on 50 frames per caregiver instead of the ci run's 200:
+# what is tested is the race -- who is scored on what, processes, the search -- not the tracker.
+RACE = [*CI, "--set", "collect.calibration_frames=50"]
 
-def test_every_curve_is_scored_on_the_same_trials_and_processes_do_not_change_bytes(run_dir, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    assert main(["compare-learners", *CI, "--jobs", "1"]) == 0
-    result = load_artifact(run_dir, "learners", compare_learners.SCHEMA)
+
+def test_every_curve_is_scored_on_the_same_trials_and_processes_do_not_change_bytes(own_run):
+    assert main(["compare-learners", *RACE, "--jobs", "1"]) == 0
+    result = load_artifact(own_run, "learners", compare_learners.SCHEMA)
     arrays, metrics = result.arrays, result.metrics
     for learner in LEARNERS:
         for _, setting in curves_of(learner):
@@ -35,24 +38,22 @@ def test_every_curve_is_scored_on_the_same_trials_and_processes_do_not_change_by
         for setting in ("same", "mixed"):
             record = metrics[f"factor_{unit}_70_rl_{setting}"]
             assert set(record) >= {"mean", "low", "high", "more_than", "seeds_reached", "per_seed"}
-    assert (run_dir / "figures" / "fig8.png").read_bytes()[:4] == b"\x89PNG"
-    assert (run_dir / "figures" / "fig8_control.png").read_bytes()[:4] == b"\x89PNG"
-    one = (run_dir / "learners.npz").read_bytes()
-    assert main(["compare-learners", *CI, "--jobs", "2"]) == 0
-    assert (run_dir / "learners.npz").read_bytes() == one
+    assert (own_run / "figures" / "fig8.png").read_bytes()[:4] == b"\x89PNG"
+    assert (own_run / "figures" / "fig8_control.png").read_bytes()[:4] == b"\x89PNG"
+    one = (own_run / "learners.npz").read_bytes()
+    assert main(["compare-learners", *RACE, "--jobs", "2"]) == 0
+    assert (own_run / "learners.npz").read_bytes() == one
 
 
-def test_an_unknown_learner_parameter_is_one_line(run_dir, monkeypatch, capsys):
-    monkeypatch.chdir(run_dir.parent.parent)
-    assert main(["compare-learners", *CI, "--set", "learners.passive={hidden: 3}"]) == 2
+def test_an_unknown_learner_parameter_is_one_line(own_run, capsys):
+    assert main(["compare-learners", *RACE, "--set", "learners.passive={hidden: 3}"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: learners.passive:") and "hidden" in err[0]
 
 
-def test_the_search_scores_every_learner_alike_and_its_defaults_reproduce_the_comparison(run_dir, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    assert main(["tune-learners", *CI, "--jobs", "2"]) == 0
-    tuning = load_artifact(run_dir, "learners_tuning", tune_learners.SCHEMA)
+def test_the_search_scores_every_learner_alike_and_its_defaults_reproduce_the_comparison(own_run):
+    assert main(["tune-learners", *RACE, "--jobs", "2"]) == 0
+    tuning = load_artifact(own_run, "learners_tuning", tune_learners.SCHEMA)
     metrics = tuning.metrics
     for name in tune_learners.LEARNERS:
         curves = tuning.arrays[f"curves_{name}"]
@@ -63,18 +64,18 @@ def test_the_search_scores_every_learner_alike_and_its_defaults_reproduce_the_co
         assert metrics[f"score_best_{name}"] == tuning.arrays[f"scores_{name}"].max()
         assert metrics[f"best_{name}"] == metrics[f"candidates_{name}"][metrics[f"best_candidate_{name}"]]
         assert set(metrics[f"best_on_edge_{name}"]) <= set(tune_learners.SPACE[name])
-    two = (run_dir / "learners_tuning.npz").read_bytes()
-    assert main(["tune-learners", *CI, "--jobs", "1"]) == 0
-    assert (run_dir / "learners_tuning.npz").read_bytes() == two
+    two = (own_run / "learners_tuning.npz").read_bytes()
+    assert main(["tune-learners", *RACE, "--jobs", "1"]) == 0
+    assert (own_run / "learners_tuning.npz").read_bytes() == two
     # The comparison on the tuning seed with the modules' defaults gives candidate 0's curves:
     # one world, one code path.
     defaults = [f"learners.{name}={{}}" for name in tune_learners.LEARNERS]
-    (run_dir.parent / "on-1000").mkdir(exist_ok=True)
+    (own_run.parent / "on-1000").mkdir(exist_ok=True)
     for name in ("babble.npz", "babble.yaml", "reach_model.npz", "reach_model.yaml"):
-        shutil.copy(run_dir / name, run_dir.parent / "on-1000" / name)
-    assert main(["compare-learners", *CI, "--run", "on-1000", "--set", "learners.seeds=[1000]",
+        shutil.copy(own_run / name, own_run.parent / "on-1000" / name)
+    assert main(["compare-learners", *RACE, "--run", "on-1000", "--set", "learners.seeds=[1000]",
                  *[item for setting in defaults for item in ("--set", setting)]]) == 0
-    compared = load_artifact(run_dir.parent / "on-1000", "learners", compare_learners.SCHEMA).arrays
+    compared = load_artifact(own_run.parent / "on-1000", "learners", compare_learners.SCHEMA).arrays
     assert np.array_equal(compared["accuracy_active_mixed"][0], tuning.arrays["curves_active"][0, 0])
     assert np.array_equal(compared["accuracy_passive_mixed"][0], tuning.arrays["curves_passive"][0, 0])
     assert np.array_equal(compared["accuracy_rl_mixed"][0], tuning.arrays["curves_reinforcement"][0, 0])
@@ -91,8 +92,7 @@ def test_a_winner_at_the_end_of_its_range_is_flagged():
     assert len(design) == 1 + 32 and design == tune_learners.candidates("reinforcement", 8, 1000)
 
 
-def test_tuning_on_a_reported_seed_is_refused(run_dir, monkeypatch, capsys):
-    monkeypatch.chdir(run_dir.parent.parent)
+def test_tuning_on_a_reported_seed_is_refused(own_run, capsys):
     assert main(["tune-learners", *CI, "--set", "tuning.seeds=[1, 1000]"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: tuning.seeds and learners.seeds share [1]")

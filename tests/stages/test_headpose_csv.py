@@ -25,22 +25,20 @@ def exported(run_dir, tmp_path_factory):
     return folder / "headpose.csv", folder / "headpose_toys.yaml"
 
 
-def test_a_run_exported_and_imported_again_trains_and_scores_the_same_bit_for_bit(run_dir, exported,
-                                                                                  monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
+def test_a_run_exported_and_imported_again_trains_and_scores_the_same_bit_for_bit(own_run, exported):
     csv_path, _ = exported
     header = csv_path.read_text().splitlines()[0]
     assert header == ("subject,split,head_x,head_y,head_z,toy,toy_x_m,toy_y_m,toy_z_m,extraction_s,"
                       "delay_estimated_s")
     assert main(["import-headpose", str(csv_path), *CI, "--run", "imported"]) == 0
-    imported = run_dir.parent / "imported"
+    imported = own_run.parent / "imported"
     headpose = load_artifact(imported, "headpose", collect_headpose.SCHEMA)
     assert headpose.metrics["source"] == "file" and len(headpose.metrics["source_csv_sha256"]) == 64
     assert main(["train-rbfn", *CI, "--run", "imported"]) == 0
-    assert (imported / "rbfn.npz").read_bytes() == (run_dir / "rbfn.npz").read_bytes()
+    assert (imported / "rbfn.npz").read_bytes() == (own_run / "rbfn.npz").read_bytes()
     assert main(["evaluate", *CI, "--run", "imported"]) == 0
     ours = load_artifact(imported, "evaluation", evaluate.SCHEMA).metrics
-    theirs = load_artifact(run_dir, "evaluation", evaluate.SCHEMA).metrics
+    theirs = load_artifact(own_run, "evaluation", evaluate.SCHEMA).metrics
     for protocol in ("same_subject", "cross_subject", "mixed"):
         for suffix in ("", "_knn", "_svc", "_logistic", "_ci_low", "_ci_high"):
             assert ours[f"{protocol}_accuracy{suffix}"] == theirs[f"{protocol}_accuracy{suffix}"]
@@ -76,18 +74,16 @@ def _cells(line: str, column: int, value: str) -> str:
     (lambda lines: lines[:4], "has 3 usable own samples (split 0); the protocols need at least 10"),
     (lambda lines: [lines[0], _cells(lines[1], 1, "2")] + lines[2:], ":2: split must be 0"),
 ])
-def test_a_bad_file_is_one_line_naming_the_line_and_nothing_is_written(run_dir, exported, tmp_path, monkeypatch,
+def test_a_bad_file_is_one_line_naming_the_line_and_nothing_is_written(own_run, exported, tmp_path,
                                                                        capsys, edit, expect):
-    monkeypatch.chdir(run_dir.parent.parent)
     bad = _bad(exported, tmp_path, edit)
     assert main(["import-headpose", str(bad), *CI, "--run", "refused"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith(f"error: {bad}") and expect in err[0], err
-    assert not (run_dir.parent / "refused").exists()
+    assert not (own_run.parent / "refused").exists()
 
 
-def test_a_bad_toys_file_is_refused(run_dir, exported, tmp_path, monkeypatch, capsys):
-    monkeypatch.chdir(run_dir.parent.parent)
+def test_a_bad_toys_file_is_refused(own_run, exported, tmp_path, capsys):
     bad = _bad(exported, tmp_path, lambda lines: lines)
     (tmp_path / "bad_toys.yaml").write_text(yaml.safe_dump({"toys": {"LL": [0.1, 0.2]}}))
     assert main(["import-headpose", str(bad), *CI, "--run", "refused"]) == 2
@@ -95,14 +91,13 @@ def test_a_bad_toys_file_is_refused(run_dir, exported, tmp_path, monkeypatch, ca
     assert err.startswith(f"error: {tmp_path / 'bad_toys.yaml'}: toys.LL must be [x, y, z]")
 
 
-def test_the_traces_are_every_frame_as_nico_tracked_it(run_dir, tmp_path, monkeypatch):
+def test_the_traces_are_every_frame_as_nico_tracked_it(own_run, tmp_path):
     import csv
 
     import numpy as np
 
-    monkeypatch.chdir(run_dir.parent.parent)
     assert main(["export-headpose", *CI, "--out", str(tmp_path / "hp.csv"), "--traces"]) == 0
-    arrays = load_artifact(run_dir, "headpose", collect_headpose.SCHEMA).arrays
+    arrays = load_artifact(own_run, "headpose", collect_headpose.SCHEMA).arrays
     with open(tmp_path / "hp_traces.csv") as handle:
         rows = list(csv.DictReader(handle))
     assert len(rows) == len(arrays["times_s"])
@@ -113,8 +108,7 @@ def test_the_traces_are_every_frame_as_nico_tracked_it(run_dir, tmp_path, monkey
     assert rows[first]["episode"] == "1" and rows[first - 1]["episode"] == "0"
 
 
-def test_an_imported_run_has_no_traces_to_export(run_dir, exported, tmp_path, monkeypatch, capsys):
-    monkeypatch.chdir(run_dir.parent.parent)
+def test_an_imported_run_has_no_traces_to_export(own_run, exported, tmp_path, capsys):
     assert main(["import-headpose", str(exported[0]), *CI, "--run", "no-traces"]) == 0
     capsys.readouterr()
     assert main(["export-headpose", *CI, "--run", "no-traces", "--out", str(tmp_path / "x.csv"),

@@ -2,7 +2,6 @@
 collect-headpose -> train-rbfn -> evaluate."""
 
 import re
-import shutil
 
 import numpy as np
 import pytest
@@ -60,23 +59,23 @@ def test_reach_curve(run_dir):
     assert (run_dir / "figures" / "reach_curve.png").read_bytes()[:4] == b"\x89PNG"
 
 
-def test_point_at_a_given_target(run_dir, capsys, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    shutil.copytree(run_dir, run_dir.parent / "given")  # leave the shared run's artifacts be
-    assert main(["point", "--config", str(CI_CONFIG), "--run", "given", "--target", "0.1,0.2,0.6"]) == 0
+def test_point_at_a_given_target(own_run, capsys):
+    # The given target is attempted after the config's own: one reachable target and no far ones
+    # before it (the toys stay: they are the world's).
+    fewer = ["--set", "point.reachable_targets=1", "--set", "point.far_targets=0"]
+    assert main(["point", "--config", str(CI_CONFIG), *fewer, "--target", "0.1,0.2,0.6"]) == 0
     lines = [line for line in capsys.readouterr().out.splitlines() if line.startswith("target [0.1, 0.2, 0.6]")]
     assert [line.split(": ")[1].split(",")[0] for line in lines] == ["visual feedback", "model only"]
     assert all(re.search(r"pointing \d+\.\d deg off, elbow cut (yes|no)$", line) for line in lines)
 
 
 @pytest.mark.parametrize("text", ["nan,0,0.5", "0.1,0.2", "a,b,c", "inf,0,0"])
-def test_bad_target_exits_2_and_writes_nothing(run_dir, capsys, text, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    before = (run_dir / "pointing.npz").stat().st_mtime_ns
+def test_bad_target_exits_2_and_writes_nothing(own_run, capsys, text):
+    before = (own_run / "pointing.npz").stat().st_mtime_ns
     assert main(["point", *CI, "--target", text]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: --target")
-    assert (run_dir / "pointing.npz").stat().st_mtime_ns == before
+    assert (own_run / "pointing.npz").stat().st_mtime_ns == before
 
 
 def test_stages_refuse_missing_and_stale_inputs(tmp_path, capsys, monkeypatch):
@@ -129,13 +128,12 @@ def test_headpose_artifact_and_figures(run_dir):
     (["--delay", "-1"], "--delay '-1'"),
     (["--delay", "soon"], "--delay 'soon'"),
 ])
-def test_collect_headpose_bad_input(run_dir, capsys, args, expect, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    before = (run_dir / "headpose.npz").stat().st_mtime_ns
+def test_collect_headpose_bad_input(own_run, capsys, args, expect):
+    before = (own_run / "headpose.npz").stat().st_mtime_ns
     assert main(["collect-headpose", *CI, *args]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and expect in err[0]
-    assert (run_dir / "headpose.npz").stat().st_mtime_ns == before
+    assert (own_run / "headpose.npz").stat().st_mtime_ns == before
 
 
 def test_collect_headpose_needs_the_pointing_artifact(tmp_path, capsys, monkeypatch):
@@ -168,13 +166,12 @@ def test_train_reach_warns_when_babbling_never_stretched_the_arm(tmp_path, capsy
     assert metrics["pointing_support"] == "poor" and metrics["extended_samples"] == 0
 
 
-def test_draw_redraws_a_stages_figures_from_its_artifacts(run_dir, capsys, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    figure = run_dir / "figures" / "fig2.png"
-    before, stamp = figure.read_bytes(), (run_dir / "pointing.npz").stat().st_mtime_ns
+def test_draw_redraws_a_stages_figures_from_its_artifacts(own_run, capsys):
+    figure = own_run / "figures" / "fig2.png"
+    before, stamp = figure.read_bytes(), (own_run / "pointing.npz").stat().st_mtime_ns
     figure.unlink()
     assert main(["draw", "point", *CI]) == 0
     assert figure.read_bytes() == before  # the same picture, from the same artifact
-    assert (run_dir / "pointing.npz").stat().st_mtime_ns == stamp  # and nothing recomputed
+    assert (own_run / "pointing.npz").stat().st_mtime_ns == stamp  # and nothing recomputed
     assert main(["draw", "babble", *CI]) == 2
     assert "draw 'babble': no such stage with figures" in capsys.readouterr().err

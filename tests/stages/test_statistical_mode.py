@@ -1,6 +1,7 @@
 """collect.perception: statistical -- the same world as rendered, the tracker drawn from its model."""
 
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -9,32 +10,39 @@ from jattn.artifacts import load_artifact
 from jattn.cli import main
 from jattn.core.geometry import angle_deg
 from jattn.stages import collect_headpose, evaluate
-from tests.conftest import CI_CONFIG
+from tests.conftest import CI_CONFIG, shared_once
 
 STATISTICAL = ["--set", "collect.perception=statistical", "--set", "collect.calibration_frames=300"]
-REPEATS = ["--set", "evaluate.repeats=20"]
+# 20 re-splits for the rendered interval. The peers' grids are cut (evaluate draws one seed per
+# peer whatever its grid, so the RBFN's scores -- the ones compared -- are the same bits), and no
+# closed loop: neither is read here.
+REPEATS = ["--set", "evaluate.repeats=20", "--set", "evaluate.peer_folds=2",
+           "--set", "evaluate.knn_neighbours=[1]", "--set", "evaluate.closed_loop_trials=0"]
 
 
-@pytest.fixture(scope="module")
-def both(run_dir):
-    """The ci run's rendered collection and a statistical one on the same seed and reach model,
-    each evaluated over 20 re-splits."""
-    runs = run_dir.parent
+def _both(run_dir: Path, folder: Path) -> None:
+    runs = folder / "runs"
     for name, kept in (("rendered", ("babble", "reach_model", "pointing", "headpose", "rbfn")),
                        ("statistical", ("babble", "reach_model", "pointing"))):
-        shutil.rmtree(runs / name, ignore_errors=True)
-        (runs / name).mkdir()
+        (runs / name).mkdir(parents=True)
         for artifact in kept:
             for suffix in (".npz", ".yaml"):
                 shutil.copy(run_dir / f"{artifact}{suffix}", runs / name)
     with pytest.MonkeyPatch.context() as patch:
-        patch.chdir(runs.parent)
+        patch.chdir(folder)
         for name, stages, extra in (("rendered", ("evaluate",), []),
                                     ("statistical", ("collect-headpose", "train-rbfn", "evaluate"),
                                      STATISTICAL)):
             for stage in stages:
                 common = ["--config", str(CI_CONFIG), "--run", name, "--quiet", *extra, *REPEATS]
                 assert main([stage, *common]) == 0, (name, stage)
+
+
+@pytest.fixture(scope="session")
+def both(run_dir, tmp_path_factory):
+    """The ci run's rendered collection and a statistical one on the same seed and reach model,
+    each evaluated over 20 re-splits (built once for all workers, in a folder of its own)."""
+    runs = shared_once(tmp_path_factory, "statistical", lambda folder: _both(run_dir, folder)) / "runs"
     return runs / "rendered", runs / "statistical"
 
 

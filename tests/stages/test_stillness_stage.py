@@ -26,9 +26,8 @@ def _collect(run_dir, name, extra):
     return load_artifact(folder, "headpose", collect_headpose.SCHEMA)
 
 
-def test_the_threshold_stays_when_only_the_worlds_delays_change(run_dir, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    base, other = _collect(run_dir, "delays-a", []), _collect(run_dir, "delays-b", OTHER_DELAYS)
+def test_the_threshold_stays_when_only_the_worlds_delays_change(own_run):
+    base, other = _collect(own_run, "delays-a", []), _collect(own_run, "delays-b", OTHER_DELAYS)
     assert not np.allclose(base.arrays["delay_true_s"], other.arrays["delay_true_s"])  # another world
     assert base.metrics["stillness"] == "learned"
     thresholds = base.metrics["rest_speed_deg_s_by_subject"]

@@ -13,7 +13,7 @@ from jattn.config import load_config
 from jattn.core.errors import InputError
 from jattn.figures import video
 from jattn.robot.face import FaceTracker
-from jattn.stages import collect_headpose, train_reach
+from jattn.stages import collect_headpose, train_rbfn, train_reach
 from tests.conftest import CI_CONFIG
 from tests.stages.conftest import CI
 
@@ -37,13 +37,12 @@ def _second_subjects_last_episode(arrays) -> int:
     return int(np.flatnonzero(arrays["subject"] == 1)[-1])
 
 
-def test_an_episode_is_filmed_frame_for_frame_from_its_replay(run_dir, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    arrays = _headpose(run_dir).arrays
+def test_an_episode_is_filmed_frame_for_frame_from_its_replay(own_run):
+    arrays = _headpose(own_run).arrays
     k = _second_subjects_last_episode(arrays)
     assert main(["video", *CI, "--episode", str(k), "--gif", "--still", "0.5"]) == 0
     name = str(arrays["subject_names"][1])
-    path = run_dir / "videos" / f"{name}_episode{k}.mp4"
+    path = own_run / "videos" / f"{name}_episode{k}.mp4"
     frames = _decode(path)
     # One frame per 10 Hz frame of the recorded episode, at the composed size.
     assert len(frames) == arrays["frame_start"][k + 1] - arrays["frame_start"][k]
@@ -55,31 +54,33 @@ def test_an_episode_is_filmed_frame_for_frame_from_its_replay(run_dir, monkeypat
     ok, gif = cv2.imreadanimation(str(path.with_suffix(".gif")))
     assert ok and len(gif.frames) == len(frames)
     assert cv2.imread(str(path.with_suffix(".png"))).shape == frames[0].shape
-    assert not list((run_dir / "videos").glob(".*partial*")), "no partial file is left behind"
+    assert not list((own_run / "videos").glob(".*partial*")), "no partial file is left behind"
 
 
-def test_the_closed_loop_trial_follows_the_episode_and_a_film_is_the_same_alone(run_dir, monkeypatch):
-    monkeypatch.chdir(run_dir.parent.parent)
-    arrays = _headpose(run_dir).arrays
-    chosen = video.episodes_to_film(arrays, list(load_config(CI_CONFIG).world.toys), None, None, None)
-    k = chosen[-1]  # filmed after the others when all are
-    out = run_dir / "videos" / "loop.mp4"
+def test_the_closed_loop_trial_follows_the_episode_and_a_film_is_the_same_alone(own_run):
+    arrays = _headpose(own_run).arrays
+    config = load_config(CI_CONFIG)
+    # The first two of the default's films (one caregiver per style): k is filmed after j.
+    j, k = video.episodes_to_film(arrays, list(config.world.toys), None, None, None)[:2]
+    assert arrays["subject"][j] != arrays["subject"][k]
+    out = own_run / "videos" / "loop.mp4"
     assert main(["video", *CI, "--episode", str(k), "--closed-loop", "--out", str(out)]) == 0
     episode_frames = arrays["frame_start"][k + 1] - arrays["frame_start"][k]
-    config = load_config(CI_CONFIG)
     # She turns after the onset; Nico watches until her head settles (or gives up), then points.
     assert len(_decode(out)) > episode_frames + config.evaluate.closed_loop_onset_s * 10
-    # Filmed beside the other styles' episodes, the film is the same: nothing carries over.
-    assert main(["video", *CI, "--closed-loop"]) == 0
+    # Filmed after another caregiver's episode and closed-loop trial, the film is the same:
+    # nothing carries over.
+    headpose, reach = _headpose(own_run), load_artifact(own_run, "reach_model", train_reach.SCHEMA)
+    rbfn = load_artifact(own_run, "rbfn", train_rbfn.SCHEMA)
+    video.film(config, own_run, headpose, reach, rbfn, [j, k], None, False)
     name = str(arrays["subject_names"][arrays["subject"][k]])
-    assert (run_dir / "videos" / f"{name}_episode{k}.mp4").read_bytes() == out.read_bytes()
+    assert (own_run / "videos" / f"{name}_episode{k}.mp4").read_bytes() == out.read_bytes()
 
 
-def test_a_replay_that_differs_from_the_record_is_refused_and_nothing_written(run_dir, monkeypatch, capsys):
-    monkeypatch.chdir(run_dir.parent.parent)
+def test_a_replay_that_differs_from_the_record_is_refused_and_nothing_written(own_run, monkeypatch, capsys):
     track = FaceTracker.track
     monkeypatch.setattr(FaceTracker, "track", lambda self: track(self) + 1e-12)
-    out = run_dir / "videos" / "differs.mp4"
+    out = own_run / "videos" / "differs.mp4"
     assert main(["video", *CI, "--episode", "0", "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "does not replay as it was recorded" in err[0]
@@ -92,8 +93,7 @@ def test_a_replay_that_differs_from_the_record_is_refused_and_nothing_written(ru
     (["--toy", "XX"], "--toy 'XX'"),
     (["--out", "one.mp4"], "--out names one file"),  # the default films one episode per style
 ])
-def test_bad_choices_are_refused(run_dir, monkeypatch, capsys, args, expect):
-    monkeypatch.chdir(run_dir.parent.parent)
+def test_bad_choices_are_refused(own_run, capsys, args, expect):
     assert main(["video", *CI, *args]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: ") and expect in err[0]

@@ -12,11 +12,15 @@ from jattn.sweep.spec import load_sweep, parse_seeds
 from tests.conftest import CI_CONFIG
 
 STAGES = "[babble, train-reach]"
+# The sweeps' points at the smallest size that babbles and trains (what is tested is the sweep:
+# its grid, the work it shares, resumes, isolates and hands to a cluster, not the models):
+# 12 babbling samples, the plain RBF family only (no evidence-tuned ARD networks).
+SMALL = ["babble.samples=12", "forward_model.families=[rbf]"]
 
 
 def _sweep_file(tmp_path, axes="{forward_model.fresh_poses: [20, 30]}", seeds="[0, 1]", extra=""):
     path = tmp_path / "tiny.yaml"
-    path.write_text(f"config: {CI_CONFIG}\naxes: {axes}\nseeds: {seeds}\nstages: {STAGES}\n"
+    path.write_text(f"config: {CI_CONFIG}\naxes: {axes}\nseeds: {seeds}\nstages: {STAGES}\nset: {SMALL}\n"
                     f"metrics: [reach_model.cv_rmse_mm, babble.hand_error_mm_median]\n{extra}")
     return path
 
@@ -128,20 +132,21 @@ def test_a_sweep_shares_upstream_work_resumes_and_reruns_only_what_is_missing(tm
     assert "1 stage runs, 0 shared, 7 already current" in capsys.readouterr().out
     # Each point is an ordinary run: the normal stages work on it.
     assert main(["train-reach", "--config", str(CI_CONFIG), "--run", "tiny/fresh_poses-20_seed-0",
-                 "--seed", "0", "--set", "forward_model.fresh_poses=20", "--quiet"]) == 0
+                 "--seed", "0", "--set", "forward_model.fresh_poses=20",
+                 *[item for override in SMALL for item in ("--set", override)], "--quiet"]) == 0
 
 
 def test_a_failing_point_is_recorded_and_the_others_go_on(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
-    path = _sweep_file(tmp_path, axes="{babble.samples: [1, 20]}", seeds="[0]")
+    path = _sweep_file(tmp_path, axes="{babble.samples: [1, 12]}", seeds="[0]")
     assert main(["sweep", str(path), "--jobs", "2"]) == 1
     captured = capsys.readouterr()
     assert "1 of 2 points complete" in captured.out
     assert "failed: samples-1_seed-0 in train-reach: babble.npz has 1 sample" in captured.err
     rows = {row["point"]: row for row in csv.DictReader((tmp_path / "runs/tiny/sweep.csv").open())}
     assert rows["samples-1_seed-0"]["status"] == "failed in train-reach"
-    assert rows["samples-20_seed-0"]["status"] == "complete"
-    assert float(rows["samples-20_seed-0"]["reach_model.cv_rmse_mm"]) > 0
+    assert rows["samples-12_seed-0"]["status"] == "complete"
+    assert float(rows["samples-12_seed-0"]["reach_model.cv_rmse_mm"]) > 0
 
 
 def test_a_dask_cluster_gives_the_same_artifacts_as_local_processes(tmp_path, monkeypatch, capsys):
@@ -160,6 +165,10 @@ def test_a_dask_cluster_gives_the_same_artifacts_as_local_processes(tmp_path, mo
 
 
 def test_an_unreachable_scheduler_is_one_line(tmp_path, monkeypatch, capsys):
+    distributed = pytest.importorskip("distributed")
+    client = distributed.Client
+    # Nothing listens on port 9: the CLI's 10 s wait for a scheduler ends the same after 1 s.
+    monkeypatch.setattr(distributed, "Client", lambda address, timeout: client(address, timeout="1s"))
     monkeypatch.chdir(tmp_path)
     assert main(["sweep", str(_sweep_file(tmp_path)), "--scheduler", "tcp://127.0.0.1:9"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
