@@ -48,8 +48,8 @@ section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 # compare-learners (Fig. 8) has added its section.
 all: $(STAGE_TARGETS)
 
-# Fig. 8 measured: the three learners, each seed its own world and people (about 13 min at
-# default size on 2 cores).
+# Fig. 8 measured: the three learners, each seed its own world and people (about 16 min at
+# default size on 2 cores, 930 s of CPU).
 fig8: $(FIGURES_compare_learners) $(RUNDIR)/report.md
 
 # Beyond the paper: Nico chooses which toy to point at, and when to stop (runs/<run>/active.*,

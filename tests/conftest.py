@@ -18,8 +18,8 @@ def shared_once(tmp_path_factory, name: str, build: Callable[[Path], None]) -> P
     """A folder ``build(folder)`` filled once per test session, whatever the number of pytest-xdist
     workers: the first worker to ask builds it in the session's folder, which every worker
     shares; the others wait for it and reuse it (pytest-xdist's "making session-scoped fixtures
-    execute only once"). A build that failed fails the other workers at once, not again each.
-    Without xdist: a folder of the session's own."""
+    execute only once"). A build that failed fails every later asker at once, rather than being
+    tried again by each. Without xdist: a folder of the session's own."""
     if os.environ.get("PYTEST_XDIST_WORKER") is None:
         folder = tmp_path_factory.mktemp(name)
         build(folder)
@@ -28,7 +28,8 @@ def shared_once(tmp_path_factory, name: str, build: Callable[[Path], None]) -> P
     folder, done, failed = root / name, root / f"{name}.done", root / f"{name}.failed"
     with FileLock(root / f"{name}.lock"):
         if failed.exists():
-            pytest.fail(f"{name}: its build failed in another worker:\n{failed.read_text()}", pytrace=False)
+            pytest.fail(f"{name}: its build failed earlier in this session:\n{failed.read_text()}",
+                        pytrace=False)
         if not done.exists():
             shutil.rmtree(folder, ignore_errors=True)
             folder.mkdir()
@@ -60,8 +61,19 @@ def ideal_camera(world):
     return dataclasses.replace(world, camera=dataclasses.replace(world.camera, noise=0.0))
 
 
+# Test files of the shared ci pipeline whose tests cost the most, most first (tens of CPU seconds
+# each: films, the statistical world's two evaluations, stages run twice).
+EXPENSIVE = ("test_video.py", "test_statistical_mode.py", "test_jobs.py", "test_compare_learners.py")
+
+
 def pytest_collection_modifyitems(items):
-    """The tests of the shared ci pipeline first (in their order), the others after: with
-    pytest-xdist's work stealing, the first worker starts building the pipeline at once while
-    the other runs the rest; whoever runs out of work takes over half of the other's queue."""
-    items.sort(key=lambda item: "run_dir" not in getattr(item, "fixturenames", ()))
+    """The tests of the shared ci pipeline first, its most expensive ones at their head, the
+    others after (each group in its order). With pytest-xdist's work stealing, the first worker
+    builds the pipeline at once while the other runs the rest; whoever runs out of work takes
+    over the end of the other's queue -- the cheap tests, not a long one left for last."""
+    def order(item) -> tuple[bool, int]:
+        shared = "run_dir" in getattr(item, "fixturenames", ())
+        name = item.path.name
+        return not shared, EXPENSIVE.index(name) if name in EXPENSIVE else len(EXPENSIVE)
+
+    items.sort(key=order)

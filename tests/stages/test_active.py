@@ -61,10 +61,12 @@ def test_collect_headpose_chooses_toys_and_stops_by_its_estimate(own_run, tmp_pa
     for name in ("babble", "reach_model", "pointing"):
         for suffix in (".npz", ".yaml"):
             shutil.copy(own_run / f"{name}{suffix}", chosen / f"{name}{suffix}")
-    # Two of the ci run's five caregivers, of two styles: each is chosen for and stopped on her own.
+    # Two of the ci run's five caregivers, of two styles, each chosen for and stopped on her own;
+    # a mixed test set of 2 (the ci run's: 10).
     assert main(["collect-headpose", *CI, "--run", "chosen", "--subjects", "M,P",
                  "--set", "collect.toy_choice=balanced", "--set", "collect.stop=estimate",
-                 "--set", "collect.choice.min_samples=6", "--set", "collect.choice.patience=2"]) == 0
+                 "--set", "collect.choice.min_samples=6", "--set", "collect.choice.patience=2",
+                 "--set", "collect.mixed_test_samples=2"]) == 0
     result = load_artifact(chosen, "headpose", collect_headpose.SCHEMA)
     record = result.metrics["toy_choice"]
     assert record["policy"] == "balanced" and record["stop"] == "estimate"
@@ -73,7 +75,7 @@ def test_collect_headpose_chooses_toys_and_stops_by_its_estimate(own_run, tmp_pa
     for index, (name, one) in enumerate(record["subjects"].items()):
         own = np.sum((split == 0) & (subject == index))
         assert own == one["samples"] <= 10 and one["reason"] in ("target", "no gain", "budget"), name
-    assert np.sum(split == 1) == 10  # the mixed test set is never chosen or cut
+    assert np.sum(split == 1) == 2  # the mixed test set is never chosen or cut
 
 
 def test_a_policy_with_a_learned_extraction_is_refused(own_run, capsys):

@@ -9,7 +9,8 @@ from jattn.cli import main
 from jattn.stages import collect_headpose
 from tests.stages.conftest import CI
 
-SMALL = ["--subjects", "M,P", "--set", "collect.samples_per_subject=3", "--set", "collect.mixed_test_samples=0"]
+# Nico learns each caregiver's "still" while she sits before her first point: one point each.
+SMALL = ["--subjects", "M,P", "--set", "collect.samples_per_subject=1", "--set", "collect.mixed_test_samples=0"]
 # The world's delay parameters: when heads turn and how long they dwell.
 OTHER_DELAYS = ["--set", "caregiver.subjects.M.latency_mean_s=0.5", "--set", "caregiver.subjects.M.dwell_s=1.2",
                 "--set", "caregiver.subjects.P.latency_mean_s=2.0", "--set", "caregiver.turn_base_s=0.3"]
