@@ -35,7 +35,7 @@ STAGES = (("babble", False), ("train-reach", False), ("point", False), ("reach-c
           ("collect-headpose", True), ("train-rbfn", False), ("evaluate", True), ("compare-learners", True),
           ("render", False))  # (command, takes --jobs)
 CATEGORIES = ("rendering", "perception", "learning", "other")
-RENDER_FUNCTIONS = {"render", "render_view", "window_view", "observer_image", "_padded", "_noise", "eye_view"}
+RENDER_FUNCTIONS = {"render", "render_view", "window_view", "observer_image", "_padded", "_noise"}
 
 
 def category(filename: str, function: str) -> str | None:

@@ -37,9 +37,9 @@ def draw_figures(item: Stage, config: Config, run_dir: Path, artifacts: dict[str
 def _compute(module: Any, config: Config, keywords: dict[str, Any], progress: Progress) -> tuple[dict, dict]:
     """``module.run`` with one BLAS thread in this process and in each worker it starts. The
     stages run in parallel by processes (``--jobs``, and make's two at once); a second BLAS
-    thread per process on two cores only contends with them (measured: the RBF networks' least
-    squares three times slower beside another process), and results do not depend on how
-    many threads a machine would give."""
+    thread per process on two cores only contends with them (measured beside another process,
+    a 400x300 least squares: SVD 15 ms with one thread, 19 ms with two; QR 8 ms vs 50 ms),
+    and results do not depend on how many threads a machine would give."""
     from joblib import parallel_config
     from threadpoolctl import threadpool_limits
 

@@ -82,7 +82,8 @@ class RBFNetworkRegressor(RegressorMixin, BaseEstimator):
         self.training_mse_ = list(mse)
         design = np.hstack([candidates[:, units], np.ones((len(X), 1))])
         # QR with column pivoting (LAPACK gelsy): the minimum-norm solution as SVD's gelsd gives
-        # it to ~1e-13, three times faster at the sizes cross-validation fits hundreds of.
+        # it to ~1e-13, 2-3x faster at the sizes cross-validation fits hundreds of (400x100: 1.6 vs
+        # 3.7 ms; 400x300: 5.0 vs 15.3 ms, one thread).
         solution, *_ = scipy.linalg.lstsq(design, targets, lapack_driver="gelsy", check_finite=False)
         self.weights_, self.intercept_ = solution[:-1], solution[-1]
         return self
