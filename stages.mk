@@ -7,9 +7,9 @@ STAGE_TARGETS := $(RUNDIR)/babble.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointi
   $(RUNDIR)/evaluation.npz $(RUNDIR)/figures/fig7.png $(RUNDIR)/report.md $(RUNDIR)/learners.npz \
   $(RUNDIR)/figures/fig8.png $(RUNDIR)/figures/observer.png
 # What every rule runs: the CLI, a stage's execution, the registry, the config.
-SOURCES_cli := jattn/__init__.py jattn/artifacts/__init__.py jattn/cli.py jattn/config.py \
-  jattn/core/__init__.py jattn/core/errors.py jattn/core/progress.py jattn/execution.py jattn/registry.py \
-  jattn/world/__init__.py jattn/world/bullet.py
+SOURCES_cli := jattn/__init__.py jattn/artifacts/__init__.py jattn/artifacts/run_folder.py jattn/cli.py \
+  jattn/config.py jattn/core/__init__.py jattn/core/errors.py jattn/core/progress.py jattn/execution.py \
+  jattn/registry.py jattn/world/__init__.py jattn/world/bullet.py
 
 # babble: Motor babbling: random arm poses, the hand located by stereo vision.
 TARGET_babble := $(RUNDIR)/babble.npz
@@ -196,7 +196,7 @@ SOURCES_evaluate := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/artifacts/p
   jattn/stages/evaluate.py jattn/stages/point.py jattn/stages/train_rbfn.py jattn/stages/train_reach.py \
   jattn/world/caregiver.py jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
   jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
-$(RUNDIR)/evaluation.npz: $(RUNDIR)/headpose.npz $(RUNDIR)/rbfn.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointing.npz $(RUNDIR)/babble.npz $(call section,run world point caregiver rbfn evaluate) $(SOURCES_evaluate)
+$(RUNDIR)/evaluation.npz: $(RUNDIR)/headpose.npz $(RUNDIR)/rbfn.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointing.npz $(RUNDIR)/babble.npz $(call section,run world point caregiver collect rbfn evaluate) $(SOURCES_evaluate)
 	$(JATTN) evaluate $(COMMON)
 
 # evaluate's figures, drawn again alone when their code changed, and after learners, which they also read.

@@ -23,6 +23,7 @@ from jattn.registry import STAGES, Stage, stage
 app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
+    rich_markup_mode=None,  # help texts say "[default: ...]", which rich markup would swallow
     help="Learning joint attention by pointing (Doniec, Sun & Scassellati 2006) in PyBullet.",
 )
 
@@ -42,10 +43,11 @@ COMMON = {"config": (ConfigOpt, DEFAULT_CONFIG), "run": (RunOpt, None), "set_": 
           "seed": (SeedOpt, None), "verbose": (VerboseOpt, False), "quiet": (QuietOpt, False)}
 
 
-def _load_config(options: dict[str, Any], overrides: list[str]):
+def _load_config(options: dict[str, Any], overrides: list[tuple[str, str]]):
+    """The config of ``options``; ``overrides``: (a stage option as typed, its override) pairs."""
     from jattn.config import load_config
 
-    return load_config(options["config"], overrides=list(options["set_"] or []) + overrides,
+    return load_config(options["config"], overrides=list(options["set_"] or []), option_overrides=overrides,
                        seed=options["seed"], run=options["run"])
 
 
@@ -60,7 +62,7 @@ def _run_stage(item: Stage, options: dict[str, Any]) -> None:
         if value is None or value == []:
             continue
         if option.overrides:
-            overrides += option.overrides(value)
+            overrides += [(f"{option.flag} {value}", override) for override in option.overrides(value)]
         if option.keyword:
             keywords[option.keyword] = option.parse(value)
     cfg = _load_config(options, overrides)
@@ -147,7 +149,7 @@ def sweep(
 
     from jattn.config import RUN_NAME
     from jattn.core.progress import progress_bar
-    from jattn.sweep.results import write_results
+    from jattn.sweep.results import unknown_metrics, write_results
     from jattn.sweep.runner import run_sweep
     from jattn.sweep.spec import load_sweep, parse_seeds
 
@@ -168,20 +170,32 @@ def sweep(
     _say(quiet, f"{len(outcomes) - len(failed)} of {len(outcomes)} points complete; {work} stage runs, "
                 f"{sum(len(o.reused) for o in outcomes)} shared, {sum(len(o.skipped) for o in outcomes)} "
                 "already current")
+    for outcome in failed:
+        typer.echo(f"failed: {outcome.point.name} in {outcome.failed[0]}: {outcome.failed[1]}", err=True)
+    # A metric's name is known only once an artifact holds it: the results are written, the
+    # mistake is one error line (exit 2), after any failed points.
+    unknown = unknown_metrics(plan, outcomes)
+    if unknown:
+        raise InputError(unknown)
     if failed:
-        for outcome in failed:
-            typer.echo(f"failed: {outcome.point.name} in {outcome.failed[0]}: {outcome.failed[1]}", err=True)
         raise typer.Exit(1)
 
 
 def _dask_client(address: str):
-    """A client of the Dask scheduler at ``address``, or one clear line why not."""
+    """A client of the Dask scheduler at ``address``, or one clear line why not. A ``tls://``
+    address takes its certificates from Dask's config (``distributed.comm.tls.*``; docs/sweeps.md)."""
     try:
         from distributed import Client
+        from distributed.security import Security
     except ImportError:
         raise InputError("--scheduler needs dask's distributed package: pip install 'jattn[cluster]'") from None
+    security = Security()
+    if address.startswith("tls://") and not (security.tls_ca_file and security.tls_client_cert):
+        raise InputError(f"--scheduler {address!r}: a tls:// scheduler needs Dask's TLS settings "
+                         "distributed.comm.tls.ca-file, .client.cert and .client.key (in ~/.config/dask/, or "
+                         "DASK_DISTRIBUTED__COMM__TLS__CA_FILE=... and so on); see docs/sweeps.md")
     try:
-        return Client(address, timeout="10s")
+        return Client(address, timeout="10s")  # its security from the same config
     except (OSError, TimeoutError, ValueError) as exc:
         raise InputError(f"--scheduler {address!r}: cannot reach a Dask scheduler there "
                          f"({str(exc).splitlines()[0] if str(exc) else type(exc).__name__})") from None
@@ -229,6 +243,7 @@ def import_headpose(
     import numpy as np
 
     from jattn.artifacts import headpose_csv, sha256_file, write_artifact
+    from jattn.artifacts.run_folder import writing
 
     cfg = _load_config({"config": config, "set_": set_, "seed": seed, "run": run}, [])
     toys = toys or file.with_name(f"{file.stem}_toys.yaml")
@@ -242,8 +257,9 @@ def import_headpose(
                "episodes": int(len(valid)), "samples": int(valid.sum()),
                "delay_mean_s": float(delays.mean()) if len(delays) else None,
                "delay_sd_s": float(delays.std()) if len(delays) else None}
-    path = write_artifact(RUNS / cfg.run.name, "headpose", arrays, schema=item.load().SCHEMA, seed=cfg.run.seed,
-                          config=cfg.section(*item.sections), metrics=metrics)
+    with writing(RUNS / cfg.run.name, "headpose", "jattn import-headpose"):
+        path = write_artifact(RUNS / cfg.run.name, "headpose", arrays, schema=item.load().SCHEMA,
+                              seed=cfg.run.seed, config=cfg.section(*item.sections), metrics=metrics)
     _say(quiet, f"wrote {path}: {metrics['samples']} samples of {len(arrays['subject_names'])} subjects "
                 f"from {file}")
 
@@ -255,7 +271,8 @@ def video(
     subject: Annotated[str | None, typer.Option("--subject", help="Film her first episode (with --toy: her "
                                                 "first at that toy).")] = None,
     toy: Annotated[str | None, typer.Option("--toy", help="A toy's name in world.toys (e.g. M).")] = None,
-    out: Annotated[Path | None, typer.Option("--out", help="The MP4 to write, for one episode [default: "
+    out: Annotated[Path | None, typer.Option("--out", help="The MP4 to write, for one episode; its folders "
+                                             "are created [default: "
                                              "runs/<run>/videos/<subject>_episode<K>.mp4].")] = None,
     closed_loop: Annotated[bool, typer.Option("--closed-loop", help="Then one caregiver-led trial with the "
                                               "same caregiver (needs rbfn.npz).")] = False,
@@ -277,6 +294,8 @@ def video(
 
     if gui:
         require_display()
+    if out is not None:
+        films.check_out(out)
     cfg = _load_config({"config": config, "set_": set_, "seed": seed, "run": run}, [])
     run_dir = RUNS / cfg.run.name
     collect = stage("collect-headpose")
@@ -318,6 +337,12 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         typer.echo("error: interrupted; nothing was written for the unfinished stage", err=True)
         return 130
+    except OSError as exc:  # what the filesystem refused where no check could know it before
+        if verbose:
+            traceback.print_exc()
+        where = f"{exc.filename}: " if exc.filename else ""
+        typer.echo(f"error: {where}{exc.strerror or type(exc).__name__} (--verbose for where)", err=True)
+        return 2
     return code if isinstance(code, int) else 0
 
 

@@ -10,6 +10,7 @@ checked exactly like file values.
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 import types
 import typing
@@ -416,7 +417,8 @@ class Config:
 
 
 def load_config(path: Path, overrides: list[str] | None = None,
-                seed: int | None = None, run: str | None = None) -> Config:
+                seed: int | None = None, run: str | None = None,
+                option_overrides: list[tuple[str, str]] | None = None) -> Config:
     """Read, override and validate a config file.
 
     A file may start from another with ``extends: other.yaml`` (relative to it);
@@ -425,6 +427,9 @@ def load_config(path: Path, overrides: list[str] | None = None,
     Args:
         path: the YAML file.
         overrides: ``dotted.key=value`` strings; values are parsed as YAML scalars.
+        option_overrides: ``(option, override)`` pairs, applied after ``overrides``: a stage's
+            option as the user typed it (``"--samples 3"``) and the override it stands for
+            (``"babble.samples=3"``); a problem with its value is said of the option.
         seed: replaces ``run.seed`` when given.
         run: replaces ``run.name`` when given.
 
@@ -434,7 +439,9 @@ def load_config(path: Path, overrides: list[str] | None = None,
     """
     raw = _read(path, chain=())
     for item in overrides or []:
-        _apply_override(raw, item)
+        _apply_override(raw, item, f"--set {item[:80] + '...' if len(item) > 80 else item!r}")
+    for option, item in option_overrides or []:
+        _apply_override(raw, item, option, check=True)
     if seed is not None:
         raw.setdefault("run", {})["seed"] = seed
     if run is not None:
@@ -490,20 +497,30 @@ def _check_together(config: Config, path: Path) -> None:
 
 def _read(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
     """One config file as a mapping, with its ``extends: FILE`` base merged underneath."""
+    if path.is_dir():
+        if chain:
+            raise InputError(f"{chain[-1]}: extends {path}, a folder; name a config file")
+        raise InputError(f"--config {path} is a folder; pass a config file, e.g. configs/default.yaml")
     if not path.is_file():
         where = f" (extended by {chain[-1]})" if chain else ""
         raise InputError(f"config file {path} not found{where}; pass --config FILE with an existing file")
     if path.resolve() in chain:
         raise InputError(f"{path}: extends itself through {' -> '.join(map(str, chain))}")
     try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+        raw = yaml.safe_load(path.read_text(encoding="utf-8-sig"))
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read it ({exc.strerror or exc})") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""
         raise InputError(f"{path}: malformed YAML{where}; fix the file") from exc
     except UnicodeDecodeError as exc:
         raise InputError(f"{path}: not a UTF-8 text file; pass a YAML config") from exc
-    raw = {} if raw is None else raw
+    except ValueError as exc:  # YAML, but no value (a date out of range, an int of 4300+ digits)
+        raise InputError(f"{path}: a value cannot be read ({str(exc).split(';')[0]}); fix the file") from None
+    if raw is None:
+        raise InputError(f"{path} is empty: a config needs sections; start from `extends: default.yaml` "
+                         "(a path relative to the file)")
     if not isinstance(raw, dict):
         raise InputError(f"{path}: the top level must be a mapping of sections")
     base = raw.pop("extends", None)
@@ -525,22 +542,58 @@ def _merge(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
     return merged
 
 
-def _apply_override(raw: dict[str, Any], item: str) -> None:
+def _apply_override(raw: dict[str, Any], item: str, label: str, check: bool = False) -> None:
+    """Apply ``dotted.key=value`` to ``raw``; errors start with ``label`` (what the user typed).
+
+    A key through a value that is not a section, or a section given a value that is not a
+    mapping, is refused at once (a later override into it would otherwise be blamed).
+    ``check``: also check the value against its key now (an option's value, said of the option).
+    """
     key, sep, text = item.partition("=")
     if not sep or not key.strip():
-        raise InputError(f"--set {item!r}: expected dotted.key=value")
+        raise InputError(f"{label}: expected dotted.key=value")
     try:
         value = yaml.safe_load(text) if text.strip() else None
     except yaml.YAMLError as exc:
-        raise InputError(f"--set {item!r}: the value is not valid YAML") from exc
-    node = raw
+        raise InputError(f"{label}: the value is not valid YAML") from exc
+    except ValueError as exc:  # YAML, but no value (a date out of range, an int of 4300+ digits)
+        raise InputError(f"{label}: the value cannot be read ({str(exc).split(';')[0]})") from None
     parts = key.strip().split(".")
+    schema = _schema_at(parts, label)
+    if schema is not None:
+        hint, bounds = schema
+        if (dataclasses.is_dataclass(hint) or typing.get_origin(hint) is dict) and not isinstance(value, dict):
+            example = (f"{key.strip()}.{dataclasses.fields(hint)[0].name}" if dataclasses.is_dataclass(hint)
+                       else f"{key.strip()}.NAME")
+            raise InputError(f"{label}: {key.strip()} is a section; set one of its keys, e.g. {example}=...")
+        if check:
+            _coerce(hint, value, key.strip(), label, bounds)
+    node = raw
     for depth, part in enumerate(parts[:-1]):
         child = node.setdefault(part, {})
         if not isinstance(child, dict):
-            raise InputError(f"--set {item!r}: {'.'.join(parts[:depth + 1])} is not a section")
+            raise InputError(f"{label}: {'.'.join(parts[:depth + 1])} is not a section")
         node = child
     node[parts[-1]] = value
+
+
+def _schema_at(parts: list[str], label: str) -> tuple[Any, Any] | None:
+    """The type and bounds of the key ``parts`` in ``Config``; None where a part is unknown (the
+    build names it, with the known keys). A part below a plain value is refused at once."""
+    hint, bounds = Config, {}
+    for depth, part in enumerate(parts):
+        if typing.get_origin(hint) in (typing.Union, types.UnionType):
+            hint = next(a for a in typing.get_args(hint) if a is not type(None))
+        if dataclasses.is_dataclass(hint):
+            fields = {f.name: f for f in dataclasses.fields(hint)}
+            if part not in fields:
+                return None
+            hint, bounds = typing.get_type_hints(hint)[part], fields[part].metadata
+        elif typing.get_origin(hint) is dict:
+            hint, bounds = typing.get_args(hint)[1], {}
+        else:
+            raise InputError(f"{label}: {'.'.join(parts[:depth])} is not a section")
+    return hint, bounds
 
 
 def _build(cls: type, data: Any, where: str, path: Path) -> Any:
@@ -599,21 +652,36 @@ def _scalar(hint: type, value: Any, key: str, path: Path, bounds: Any) -> Any:
         ok = isinstance(value, int) and not isinstance(value, bool)
     elif hint is float:
         ok = isinstance(value, (int, float)) and not isinstance(value, bool)
-        value = float(value) if ok else value
+        try:
+            value = float(value) if ok else value
+        except OverflowError:  # an integer beyond any float
+            raise InputError(f"{path}: {key} must be a finite number, got {_shown(value)}") from None
     elif hint is str:
         ok = isinstance(value, str)
     else:  # pragma: no cover - a schema bug, not user input
         raise TypeError(f"unsupported config type {hint} for {key}")
     if not ok:
         raise InputError(f"{path}: {key} must be {hint.__name__}, got {_kind(value)} {value!r}")
+    if hint is float and not math.isfinite(value):
+        raise InputError(f"{path}: {key} must be a finite number, got {'NaN' if value != value else value}")
     if hint in (int, float):
-        if value != value:  # NaN
-            raise InputError(f"{path}: {key} must be a number, got NaN")
+        # Every int key must also fit numpy's int64, whatever its own bounds.
+        limits = {"ge": INT64[0], "le": INT64[1], **bounds} if hint is int else bounds
         for name, test, word in (("ge", value.__ge__, ">="), ("gt", value.__gt__, ">"),
                                  ("le", value.__le__, "<="), ("lt", value.__lt__, "<")):
-            if name in bounds and not test(bounds[name]):
-                raise InputError(f"{path}: {key} must be {word} {bounds[name]}, got {value}")
+            if name in limits and not test(limits[name]):
+                raise InputError(f"{path}: {key} must be {word} {limits[name]}, got {_shown(value)}")
     return value
+
+
+INT64 = (-2**63, 2**63 - 1)
+
+
+def _shown(value: float) -> str:
+    """A number for a message: an integer too long to print as its count of digits."""
+    if isinstance(value, int) and abs(value) >= 10**30:
+        return f"an integer of {int(math.log10(abs(value))) + 1} digits"
+    return str(value)
 
 
 def _join(where: str, name: str) -> str:

@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from jattn.artifacts import Artifact, load_artifact, write_artifact
+from jattn.artifacts.run_folder import writing
 from jattn.config import Config
 from jattn.core.progress import Progress, no_progress
 from jattn.registry import Stage, producer, resolve
@@ -51,26 +52,31 @@ def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, An
               progress: Progress = no_progress, say: Callable[[str], None] = lambda _: None,
               warn: Callable[[str], None] = lambda _: None) -> dict:
     """Run ``item`` on the artifacts in ``run_dir``, write its artifact there and draw its figures;
-    its metrics ({} for a stage without an artifact)."""
+    its metrics ({} for a stage without an artifact). Once its inputs are loaded, the artifact's
+    writer lock is held (a second writer of it is refused at once) and the run folder checked
+    writable, before the compute."""
     artifacts = load_inputs(item, config, run_dir)
-    metrics: dict = {}
-    if item.artifact:
-        module = item.load()
+    if not item.artifact:
+        draw_figures(item, config, run_dir, artifacts, say)
+        return {}
+    module = item.load()
+    with writing(run_dir, item.artifact, f"jattn {item.command}"):
         data = {inp.artifact: artifacts[inp.artifact] for inp in item.inputs if inp.to_run}
         arrays, metrics = _compute(module, config, {**data, **(keywords or {})}, progress)
+        # The inputs as loaded (a file replaced since would be recorded as what was not used).
         path = write_artifact(run_dir, item.artifact, arrays, schema=module.SCHEMA, seed=config.run.seed,
                               config=config.section(*item.sections), metrics=metrics,
-                              inputs={name: run_dir / f"{name}.npz" for name, art in artifacts.items()
+                              inputs={name: art.meta["npz_sha256"] for name, art in artifacts.items()
                                       if art is not None})
-        shown = {key: metrics[key] for key in item.summary if key in metrics} if item.summary else metrics
-        say(f"wrote {path}: " + ", ".join(
-            f"{key}={value:.4g}" if isinstance(value, float) else f"{key}={value}"
-            for key, value in shown.items() if not isinstance(value, (dict, list))))
-        for warning in metrics.get("warnings", []):
-            warn(f"warning: {warning}")
-        artifacts[item.artifact] = load_artifact(run_dir, item.artifact, module.SCHEMA)
-        if item.afterword:
-            for line in resolve(item.afterword)(arrays):
-                say(line)
+    shown = {key: metrics[key] for key in item.summary if key in metrics} if item.summary else metrics
+    say(f"wrote {path}: " + ", ".join(
+        f"{key}={value:.4g}" if isinstance(value, float) else f"{key}={value}"
+        for key, value in shown.items() if not isinstance(value, (dict, list))))
+    for warning in metrics.get("warnings", []):
+        warn(f"warning: {warning}")
+    artifacts[item.artifact] = load_artifact(run_dir, item.artifact, module.SCHEMA)
+    if item.afterword:
+        for line in resolve(item.afterword)(arrays):
+            say(line)
     draw_figures(item, config, run_dir, artifacts, say)
     return metrics

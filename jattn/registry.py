@@ -175,7 +175,8 @@ STAGES: tuple[Stage, ...] = (
           figures=(Figure("jattn.figures.attention:draw_networks", ("figures/fig6.png",)),)),
     Stage("evaluate", "The paper's protocols with peers and the Bayes bound, the closed loop; Fig. 7, "
           "report.md.", "jattn.stages.evaluate", "evaluation",
-          ("run", "world", "point", "caregiver", "rbfn", "evaluate"),
+          # collect: the closed loop's Nico finds each caregiver's face as collection does.
+          ("run", "world", "point", "caregiver", "collect", "rbfn", "evaluate"),
           # The Bayes bound and the closed loop re-enact the caregivers: with the model the data
           # came from, or not at all. The protocols retrain with the networks' own procedure.
           # Samples imported from a file (import-headpose) have no simulated Nico behind them.

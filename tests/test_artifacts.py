@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import yaml
 
-from jattn.artifacts import atomic_write_bytes, load_artifact, npz_bytes, write_artifact
+from jattn.artifacts import atomic_write_bytes, load_artifact, npz_bytes, sha256_file, write_artifact
 from jattn.core.errors import InputError
 
 
@@ -68,7 +68,7 @@ def test_wrong_schema_name_and_broken_header_are_refused(tmp_path):
 
 def test_stale_input_is_refused(tmp_path):
     upstream = _write(tmp_path)
-    _write(tmp_path, name="reach_model", inputs={"babble": upstream})
+    _write(tmp_path, name="reach_model", inputs={"babble": sha256_file(upstream)})
     load_artifact(tmp_path, "reach_model", "jattn.reach_model/1")  # fresh: fine
     _write(tmp_path, value=2.0)  # babble rerun with other data
     with pytest.raises(InputError, match=r"stale: babble.npz changed.*rerun `jattn train-reach`"):

@@ -81,19 +81,25 @@ def export_traces(arrays: dict[str, np.ndarray], path: Path) -> int:
 
 
 def read_toys(path: Path) -> tuple[list[str], np.ndarray]:
-    """The toys file: labels in order and their positions (K, 3) m."""
+    """The toys file: labels in order and their positions (K, 3) m, finite."""
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError, UnicodeDecodeError) as exc:
+        data = yaml.safe_load(path.read_text(encoding="utf-8-sig"))  # -sig: as spreadsheets write it
+    except (OSError, yaml.YAMLError, ValueError) as exc:  # ValueError: UnicodeDecodeError, a bad date
         raise InputError(f"{path}: cannot read the toys file ({str(exc).splitlines()[0]})") from None
     toys = data.get("toys") if isinstance(data, dict) else None
     if not isinstance(toys, dict) or not toys:
         raise InputError(f"{path}: needs `toys:`, a mapping of toy label -> [x, y, z] (m)")
     positions = []
     for name, position in toys.items():
-        if (not isinstance(position, list) or len(position) != 3
-                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in position)):
-            raise InputError(f"{path}: toys.{name} must be [x, y, z] in m, got {position!r}")
+        try:
+            ok = (isinstance(position, list) and len(position) == 3
+                  and all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+                          for v in position))
+        except OverflowError:  # an integer beyond any float
+            ok = False
+        if not ok:
+            shown = repr(position) if len(repr(position)) <= 80 else f"{repr(position)[:80]}..."
+            raise InputError(f"{path}: toys.{name} must be [x, y, z] in m, three finite numbers, got {shown}")
         positions.append([float(v) for v in position])
     return [str(name) for name in toys], np.array(positions)
 
@@ -103,10 +109,10 @@ def read(csv_path: Path, toys_path: Path, minimum_own: int = 2) -> dict[str, np.
     ``FILE:LINE: ...`` naming the first problem. ``minimum_own``: own samples each subject needs."""
     toy_names, toys_m = read_toys(toys_path)
     try:
-        text = csv_path.read_text(encoding="utf-8")
+        text = csv_path.read_text(encoding="utf-8-sig")  # -sig: the byte-order mark spreadsheets write
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"{csv_path}: cannot read it ({exc})") from None
-    reader = csv.reader(io.StringIO(text))
+    reader = _records(csv_path, text)
     header = next(reader, None)
     if header is None:
         raise InputError(f"{csv_path}:1: empty file; the header is {','.join(COLUMNS)}")
@@ -169,6 +175,20 @@ def read(csv_path: Path, toys_path: Path, minimum_own: int = 2) -> dict[str, np.
             "toy_position_m": np.array(rows["toy_m"], dtype=float),
             "extraction_s": np.array(rows["extraction"]), "delay_estimated_s": np.array(rows["delay"]),
             "subject_names": np.array(subjects), "toy_names": np.array(toy_names), "toy_perceived_m": toys_m}
+
+
+def _records(csv_path: Path, text: str):
+    """The CSV records of ``text``; a malformed one (e.g. a field over csv's limit of 131,072
+    characters) is an ``InputError`` at its line."""
+    reader = csv.reader(io.StringIO(text))
+    while True:
+        try:
+            cells = next(reader)
+        except StopIteration:
+            return
+        except csv.Error as exc:
+            raise InputError(f"{csv_path}:{reader.line_num}: not readable as CSV ({exc})") from None
+        yield cells
 
 
 class _Cells:

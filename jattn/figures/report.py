@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from jattn.artifacts import Artifact, atomic_write_bytes
+from jattn.artifacts import Artifact, atomic_write_bytes, read_header
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.timing import FRAME_S
@@ -366,8 +366,5 @@ def draw(config: Config, artifacts: dict[str, Artifact], run_dir: Path) -> list[
 def _record(run_dir: Path, name: str) -> dict | None:
     """A stage's ``runs/<run>/<name>.yaml`` (header and metrics) if it exists and reads; else None:
     the report then says how to measure it."""
-    try:
-        record = yaml.safe_load((run_dir / f"{name}.yaml").read_text())
-    except (OSError, yaml.YAMLError):
-        return None
+    record = read_header(run_dir, name)
     return record if isinstance(record, dict) and "metrics" in record else None

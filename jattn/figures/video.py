@@ -185,6 +185,20 @@ class Film:
         self.partial.unlink(missing_ok=True)
 
 
+def check_out(out: Path) -> None:
+    """``--out``: a file name ending .mp4 (what the writer makes: OpenCV's FFmpeg picks the
+    container by it) whose folders exist or can be made -- refused before any replay."""
+    if out.is_dir():
+        raise InputError(f"--out {out} is a folder; pass a file name ending .mp4")
+    if out.suffix.lower() != ".mp4":
+        raise InputError(f"--out {out}: the film is an MP4; pass a file name ending .mp4")
+    for folder in out.parents:
+        if folder.exists():
+            if not folder.is_dir():
+                raise InputError(f"--out {out}: {folder} is a file, not a folder; pass a path in a folder")
+            break
+
+
 def episodes_to_film(arrays: dict[str, np.ndarray], toy_names: list[str], episode: int | None,
                      subject: str | None, toy: str | None) -> list[int]:
     """Which episodes: ``episode``; else the first of ``subject`` at ``toy`` (either alone: the
@@ -232,8 +246,10 @@ def film(config: Config, run_dir: Path, headpose: Artifact, reach_model: Artifac
         raise InputError("collect.toy_choice/collect.stop: a run whose toys Nico chose from its own samples "
                          "can only be replayed by tracking every episode before; film a run of the paper's "
                          "protocol (uniform, fixed)")
-    if out is not None and len(episodes) != 1:
-        raise InputError("--out names one file: choose one episode (--episode, or --subject/--toy)")
+    if out is not None:
+        check_out(out)
+        if len(episodes) != 1:
+            raise InputError("--out names one file: choose one episode (--episode, or --subject/--toy)")
     names = [str(name) for name in arrays["subject_names"]]
     toy_names = list(config.world.toys)
     folder = run_dir / "videos"

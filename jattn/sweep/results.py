@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from jattn.artifacts import atomic_write_bytes, git_state
+from jattn.artifacts import atomic_write_bytes, git_state, read_header
 from jattn.sweep.runner import RUNS, Outcome
 from jattn.sweep.spec import Sweep
 
@@ -19,14 +19,50 @@ from jattn.sweep.spec import Sweep
 def metric_values(sweep: Sweep, outcome: Outcome) -> dict[str, float | None]:
     """The point's chosen metrics (``artifact.metric``) from its artifacts' headers."""
     values: dict[str, float | None] = {}
+    headers: dict[str, dict] = {}
     for name in sweep.metrics:
         artifact, _, key = name.partition(".")
-        path = RUNS / sweep.name / outcome.point.name / f"{artifact}.yaml"
-        value = None
-        if not outcome.failed and path.is_file():
-            value = (yaml.safe_load(path.read_text()).get("metrics") or {}).get(key)
+        value = None if outcome.failed else _header(sweep, outcome, artifact, headers).get(key)
         values[name] = float(value) if isinstance(value, (int, float)) else None
     return values
+
+
+def unknown_metrics(sweep: Sweep, outcomes: list[Outcome]) -> str:
+    """One line naming the chosen metrics that no complete point's artifact has as a number
+    (a metric's name is known only once an artifact holds it), with the numbers the artifact
+    does hold; '' if every metric is in some point, or no point is complete."""
+    complete = [outcome for outcome in outcomes if not outcome.failed]
+    cache: dict[str, dict[str, dict]] = {outcome.point.name: {} for outcome in complete}
+    problems = []
+    for name in sweep.metrics:
+        artifact, _, key = name.partition(".")
+        found, numbers = [], set()
+        for outcome in complete:  # until one holds it as a number: mostly the first
+            header = _header(sweep, outcome, artifact, cache[outcome.point.name])
+            if isinstance(header.get(key), (int, float)):
+                break
+            found += [header[key]] if key in header else []
+            numbers |= {k for k, v in header.items() if isinstance(v, (int, float)) and not isinstance(v, bool)}
+        else:
+            if not complete or found and all(value is None for value in found):
+                continue  # no point to tell, or a metric with no value in these runs (null)
+            kind = next((type(value).__name__ for value in found if value is not None), None)
+            what = f"is {kind}, not a number, in" if kind else "is not a metric of"
+            listed = ", ".join(sorted(numbers)) or "none"
+            problems.append(f"{name!r} {what} {artifact}.yaml (its numbers: {listed})")
+    if not problems:
+        return ""
+    return (f"{sweep.source}: metrics: " + "; ".join(problems)
+            + f"; results written to {RUNS / sweep.name} without them: fix metrics:")
+
+
+def _header(sweep: Sweep, outcome: Outcome, artifact: str, cache: dict[str, dict]) -> dict:
+    """The ``metrics`` of a point's ``<artifact>.yaml`` ({} if it has none), read once per ``cache``."""
+    if artifact not in cache:
+        header = read_header(RUNS / sweep.name / outcome.point.name, artifact)
+        metrics = header.get("metrics") if isinstance(header, dict) else None
+        cache[artifact] = metrics if isinstance(metrics, dict) else {}
+    return cache[artifact]
 
 
 def interval(values: list[float]) -> dict[str, float | int | None]:

@@ -2,28 +2,30 @@
 
 The stages run in pipeline order, one wave per stage. In a wave, each point's
 stage has a key: the digest of the config sections the stage reads (``run.name``
-left out: it names a folder, it changes no number) and of its inputs' keys. Points
-whose keys agree need the stage once: one of them computes it -- or, on a rerun,
-already has it -- and the others get its files (hard links, else copies). Each
-point's keys are kept in ``runs/<sweep>/<point>/.sweep/``: a stage whose key and
-artifact are current is skipped, so a rerun does only what is missing or changed.
-A stage that fails fails its point (its one-line error is recorded) and nothing
-downstream of it runs there; the other points go on. On a Dask cluster (``--scheduler``)
-the stages run on its workers, which need no access to this filesystem: each gets its
-inputs' bytes and returns the files it wrote.
+left out: it names a folder, it changes no number) and of its inputs' keys, which are
+their producers' keys in turn -- so a key covers the sections of every stage upstream,
+whether or not the sweep runs it. Points whose keys agree need the stage once: one of
+them computes it -- or, on a rerun, already has it -- and the others get its files (hard
+links, else copies). Each point's keys are kept in ``runs/<sweep>/<point>/.sweep/``: a
+stage whose key and artifact are current is skipped, so a rerun does only what is missing
+or changed. An input the sweep does not make must already be in the point, current for its
+key (made by an earlier sweep with the same upstream sections), else the stage fails there
+rather than run on a stale input. A stage that fails fails its point (its one-line error is
+recorded) and nothing downstream of it runs there; the other points go on. On a Dask
+cluster (``--scheduler``) the stages run on its workers, which need no access to this
+filesystem: each gets its inputs' bytes and returns the files it wrote, which are kept
+only if they are the stage's own output files.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
-import os
-import shutil
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from jattn.artifacts import atomic_write_bytes, load_artifact
+from jattn.artifacts import atomic_write_bytes, commit_files, link_artifact, link_file, load_artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
@@ -58,7 +60,12 @@ def run_sweep(sweep: Sweep, jobs: int, progress: Progress = no_progress,
         for point in sweep.points:
             if outcomes[point.name].failed:
                 continue
-            key = _key(item, point, keys[point.name])
+            absent, stale = _outside_inputs(item, point, sweep, keys[point.name])
+            if stale:
+                outcomes[point.name].failed = (command, stale)
+                done += 1
+                continue
+            key = _key(item, point.config, keys[point.name], absent)
             keys[point.name][command] = key
             groups.setdefault(key, []).append(point)
         # Whether each point already holds its key's output: checked once (it reads the npz).
@@ -120,7 +127,11 @@ def _run_one(command: str, config: Config, run_dir: Path, key: str | None = None
     except InputError as exc:
         return str(exc)
     except Exception as exc:  # a point must not take the sweep down: record it, go on
-        return f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}".rstrip(": ")
+        return _one_line(exc)
+
+
+def _one_line(exc: Exception) -> str:
+    return f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}".rstrip(": ")
 
 
 def _on_cluster(client: Any, item: Stage, tasks: list[tuple[Config, Path, str]]) -> list[str]:
@@ -135,14 +146,46 @@ def _on_cluster(client: Any, item: Stage, tasks: list[tuple[Config, Path, str]])
     index = {future.key: k for k, future in enumerate(futures)}
     for future in as_completed(futures):
         k = index[future.key]
-        error, files = future.result()
         _, run_dir, key = tasks[k]
-        for name, data in files.items():
-            atomic_write_bytes(run_dir / name, data)
-        if not error:
-            _mark_dir(run_dir, item.command, key)
-        errors[k] = error
+        try:
+            result = future.result()
+        except Exception as exc:  # a worker lost, or the task's own error: that point's failure
+            errors[k] = _one_line(exc)
+            continue
+        errors[k] = _receive(item, run_dir, key, result)
     return [errors[k] for k in range(len(tasks))]
+
+
+def _receive(item: Stage, run_dir: Path, key: str, result: Any) -> str:
+    """Keep what a worker sent back for one point -- ``(error, {name: bytes})`` -- and mark the
+    point if the stage succeeded; the point's error, or ''. The names must be the stage's own
+    output files (``_outputs``): anything else (another file, a path out of the point's
+    folder) fails the point and nothing is written."""
+    if not (isinstance(result, tuple) and len(result) == 2 and isinstance(result[0], str)
+            and isinstance(result[1], dict)):
+        return f"the worker sent back {type(result).__name__}, not (error, files)"
+    error, files = result
+    expected = set(_outputs(item))
+    for name, data in files.items():
+        if name not in expected:
+            return (f"the worker sent back a file {str(name)!r}, which is not one of {item.command}'s "
+                    f"outputs ({', '.join(sorted(expected))}); nothing of it was written")
+        if not isinstance(data, bytes):
+            return f"the worker sent back {name} as {type(data).__name__}, not bytes; nothing of it was written"
+    artifact = {f"{item.artifact}.npz", f"{item.artifact}.yaml"} if item.artifact else set()
+    if artifact & set(files):
+        if not artifact <= set(files):
+            return f"the worker sent back only {', '.join(sorted(artifact & set(files)))}; nothing was written"
+        try:
+            commit_files(run_dir, item.artifact, files[f"{item.artifact}.npz"], files[f"{item.artifact}.yaml"])
+        except InputError as exc:
+            return f"the worker's artifact was refused: {exc}".splitlines()[0]
+    for name, data in files.items():
+        if name not in artifact:
+            atomic_write_bytes(run_dir / name, data)
+    if not error:
+        _mark_dir(run_dir, item.command, key)
+    return error
 
 
 def _run_remote(command: str, config: Config, inputs: dict[str, bytes]) -> tuple[str, dict[str, bytes]]:
@@ -171,15 +214,42 @@ def _read_files(names: list[str], run_dir: Path) -> dict[str, bytes]:
     return {name: (run_dir / name).read_bytes() for name in names if (run_dir / name).is_file()}
 
 
-def _key(item: Stage, point: Point, upstream: dict[str, str]) -> str:
-    # The stage's sections and those its figures read beyond them (a figure is an output too).
-    sections = point.config.section(*item.sections, *(name for f in item.figures for name in f.sections))
+def _key(item: Stage, config: Config, upstream: dict[str, str] | None = None,
+         absent: frozenset[str] = frozenset()) -> str:
+    """The stage's key for ``config``: its sections and those its figures read beyond them (a
+    figure is an output too), and each input's key -- ``upstream``'s (this sweep's keys so far)
+    where given, else its producer's key for ``config``, and so on up: every upstream stage's
+    sections count, run by the sweep or not. ``absent``: optional inputs the point does not hold."""
+    upstream = upstream or {}
+    sections = config.section(*item.sections, *(name for f in item.figures for name in f.sections))
     if "run" in sections:
         sections["run"] = {k: v for k, v in dict(sections["run"]).items() if k != "name"}
-    inputs = {inp.artifact: upstream.get(producer(inp.artifact).command, "") for inp in item.inputs}
+    inputs = {inp.artifact: "absent" if inp.artifact in absent else
+              upstream.get(producer(inp.artifact).command) or _key(producer(inp.artifact), config, upstream)
+              for inp in item.inputs}
     text = json.dumps({"stage": item.command, "sections": sections, "inputs": inputs},
                       sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _outside_inputs(item: Stage, point: Point, sweep: Sweep,
+                    upstream: dict[str, str]) -> tuple[frozenset[str], str]:
+    """The stage's inputs that no stage of the sweep makes must already be in the point, made for
+    this point's config: (the optional ones it does not hold, the error if one is stale or missing)."""
+    absent = set()
+    for inp in item.inputs:
+        writer = producer(inp.artifact)
+        if writer.command in sweep.stages:
+            continue
+        if _holds(writer, point, sweep.name, _key(writer, point.config, upstream)):
+            continue
+        if not inp.required and not (_dir(sweep.name, point) / f"{inp.artifact}.npz").exists():
+            absent.add(inp.artifact)
+            continue
+        return frozenset(), (f"{inp.artifact}.npz is not {writer.command}'s output for this point's config "
+                             "(missing, made with other config sections, or not by a sweep); add "
+                             f"{writer.command} to the sweep's stages")
+    return frozenset(absent), ""
 
 
 def _dir(sweep: str, point: Point) -> Path:
@@ -192,6 +262,12 @@ def _key_file(sweep: str, point: Point, command: str) -> Path:
 
 def _is_current(item: Stage, point: Point, sweep: str, key: str) -> bool:
     """Whether the point already holds this stage's output for ``key`` (files present, intact)."""
+    return _holds(item, point, sweep, key) and all(
+        (_dir(sweep, point) / name).is_file() for figure in item.figures for name in figure.files)
+
+
+def _holds(item: Stage, point: Point, sweep: str, key: str) -> bool:
+    """Whether the point holds this stage's artifact for ``key`` (marked, and intact)."""
     marker = _key_file(sweep, point, item.command)
     if not marker.is_file() or marker.read_text().strip() != key:
         return False
@@ -200,7 +276,7 @@ def _is_current(item: Stage, point: Point, sweep: str, key: str) -> bool:
             load_artifact(_dir(sweep, point), item.artifact, item.load().SCHEMA)
         except InputError:
             return False
-    return all((_dir(sweep, point) / name).is_file() for figure in item.figures for name in figure.files)
+    return True
 
 
 def _mark(sweep: str, point: Point, command: str, key: str) -> None:
@@ -213,12 +289,10 @@ def _mark_dir(run_dir: Path, command: str, key: str) -> None:
 
 
 def _copy(item: Stage, source: Path, target: Path) -> None:
-    """The stage's files from one point to another: hard links where the filesystem allows."""
+    """The stage's files from one point to another (hard links where the filesystem allows): its
+    artifact replaced as a whole, as a write replaces it, then its figures."""
+    if item.artifact:
+        link_artifact(source, target, item.artifact)
     for name in _outputs(item):
-        destination = target / name
-        destination.parent.mkdir(parents=True, exist_ok=True)
-        destination.unlink(missing_ok=True)
-        try:
-            os.link(source / name, destination)
-        except OSError:
-            shutil.copy2(source / name, destination)
+        if not name.startswith(f"{item.artifact}."):
+            link_file(source / name, target / name)

@@ -16,15 +16,25 @@ A sweep file (YAML; ``configs/sweeps/``) says::
     stages: [babble, train-reach, point, collect-headpose, train-rbfn, evaluate]
     metrics: [evaluation.same_subject_accuracy]   # <artifact>.<metric> for sweep.csv
 
-Every point's config is loaded (and so checked) before anything runs: an unknown
-axis key or a value of the wrong type is one ``error:`` line naming it. One at a time,
-every axis must list the base config's own value (the point where all axes meet, named
-``base``): a value whose config equals the base's is that point, not a copy of it.
+Everything is checked before anything runs, each mistake one ``error:`` line naming the
+sweep file and its key: the number of points (at most ``MAX_POINTS``, counted before any
+config is loaded), repeated axis values, metrics of artifacts no stage of the sweep writes,
+points that would share a folder, and every point's config (an unknown axis key or a value
+of the wrong type is blamed on the axis, a bad ``set:`` entry on that entry, not on the base
+config). One at a time, every axis must list the base config's own value (the point where all
+axes meet, named ``base``): a value whose config equals the base's is that point, not a copy.
+
+A point's folder is its axis values and seed, ``<axis>-<value>_..._seed-<seed>``: an axis is
+named by the last part of its dotted key, or by as many parts as tell it from the other axes
+(``camera.width_px`` beside ``render.width_px``); a value that is not plain text (letters,
+digits, '.', '_', '-') by its index on the axis.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,17 +42,21 @@ from typing import Any
 
 import yaml
 
-from jattn.config import Config, load_config
+from jattn.config import RUN_NAME, Config, load_config
 from jattn.core.errors import InputError
-from jattn.registry import STAGES
+from jattn.registry import STAGES, stage
 
 KEYS = {"name", "config", "design", "set", "axes", "seeds", "stages", "metrics"}
 DESIGNS = ("grid", "one-at-a-time")
 DEFAULT_STAGES = ("babble", "train-reach", "point", "collect-headpose", "train-rbfn", "evaluate")
+# Without ``metrics:``, those of these whose artifact the sweep's stages write.
 DEFAULT_METRICS = ("evaluation.same_subject_accuracy", "evaluation.cross_subject_accuracy",
                    "evaluation.mixed_accuracy", "evaluation.closed_loop_success_rate",
                    "evaluation.closed_loop_success_rate_mixed_network")
+MAX_POINTS = 10_000  # a sweep's points (axis values x seeds), counted before any config is loaded
 _LABEL = re.compile(r"[A-Za-z0-9._-]+")
+_NAME = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9._-]*")  # a named axis, a sweep: a plain folder name
+SWEEP_FILE = "pass a sweep file (configs/sweeps/*.yaml)"
 
 
 @dataclass(frozen=True)
@@ -69,31 +83,43 @@ class Sweep:
     axes: dict[str, list[Any]]  # the values as plotted (a multi-key value's ``value``)
     base_values: dict[str, Any]  # one at a time: each axis's value in the base config
     seeds: tuple[int, ...]
-    stages: tuple[str, ...]
+    stages: tuple[str, ...]  # in pipeline order
     metrics: tuple[str, ...]
     points: tuple[Point, ...]
 
     def describe(self) -> dict:
         """The sweep's own definition, for ``sweep.yaml``."""
         return {"name": self.name, "source": self.source, "config": str(self.base),
-                "base_run": load_config(self.base).run.name, "design": self.design,
+                "base_run": load_config(self.base, overrides=list(self.fixed)).run.name, "design": self.design,
                 "set": list(self.fixed), "axes": self.axes,
                 **({"base_values": self.base_values} if self.design != "grid" else {}),
                 "seeds": list(self.seeds), "stages": list(self.stages), "metrics": list(self.metrics)}
 
 
 def parse_seeds(text: str) -> tuple[int, ...]:
-    """``0-3`` or ``0,2,5`` (or a mix) as seeds."""
-    seeds: list[int] = []
-    try:
-        for part in text.split(","):
-            low, _, high = part.strip().partition("-")
-            seeds += range(int(low), int(high or low) + 1)
-    except ValueError:
-        raise InputError(f"--seeds {text!r}: expected seeds like 0-3 or 0,2,5") from None
-    if not seeds or min(seeds) < 0:
-        raise InputError(f"--seeds {text!r}: expected seeds like 0-3 or 0,2,5 (not negative)")
-    return tuple(dict.fromkeys(seeds))
+    """``0-3`` or ``0,2,5`` (or a mix) as seeds, in the order given. The count is checked from
+    the ranges' bounds before any seed is listed: at most ``MAX_POINTS``."""
+    ranges: list[tuple[int, int]] = []
+    for part in (part.strip() for part in text.split(",")):
+        low, dash, high = part.partition("-")
+        try:
+            bounds = (int(low), int(high) if dash else int(low))
+        except ValueError:
+            negative = " (not negative)" if part.startswith("-") else ""
+            raise InputError(f"--seeds {text!r}: expected seeds like 0-3 or 0,2,5{negative}") from None
+        if min(bounds) < 0:
+            raise InputError(f"--seeds {text!r}: expected seeds like 0-3 or 0,2,5 (not negative)")
+        if bounds[1] < bounds[0]:
+            raise InputError(f"--seeds {text!r}: {part}: a range goes low-high ({bounds[1]}-{bounds[0]})")
+        ranges.append(bounds)
+    count, reach = 0, -1  # the seeds the ranges cover together, overlaps counted once
+    for low, high in sorted(ranges):
+        if high > reach:
+            count += high - max(low, reach + 1) + 1
+            reach = high
+    if count > MAX_POINTS:
+        raise InputError(f"--seeds {text!r}: {count} seeds; a sweep has at most {MAX_POINTS} points")
+    return tuple(dict.fromkeys(itertools.chain.from_iterable(range(low, high + 1) for low, high in ranges)))
 
 
 def load_sweep(path: Path | None, config: Path, seeds: tuple[int, ...] | None = None,
@@ -102,105 +128,236 @@ def load_sweep(path: Path | None, config: Path, seeds: tuple[int, ...] | None = 
     with command-line ``seeds`` and ``overrides`` taking precedence; every point's config checked."""
     spec: dict[str, Any] = {}
     base = config
+    where = str(path) if path is not None else "the sweep"
     if path is not None:
         spec = _read(path)
         if "config" in spec:
-            base = (path.parent / str(spec["config"])).resolve()
+            base = _base(path, spec["config"])
     design = spec.get("design", "grid")
     if design not in DESIGNS:
-        raise InputError(f"{path}: design must be one of {', '.join(DESIGNS)}, not {design!r}")
-    axes = _axes(spec.get("axes") or {}, path)
-    fixed = tuple(_strings(spec.get("set") or [], path, "set")) + tuple(overrides or [])
-    chosen = seeds or tuple(_ints(spec.get("seeds") or [0], path))
-    stages = tuple(_strings(spec.get("stages") or DEFAULT_STAGES, path, "stages"))
-    known = [item.command for item in STAGES]
-    for command in stages:
-        if command not in known:
-            raise InputError(f"{path or 'the sweep'}: stages: unknown stage {command!r} "
-                             f"(one of {', '.join(known)})")
-    metrics = tuple(_strings(spec.get("metrics") or DEFAULT_METRICS, path, "metrics"))
+        raise InputError(f"{where}: design must be one of {', '.join(DESIGNS)}, not {design!r}")
+    axes = _axes(spec.get("axes") or {}, where)
+    fixed = tuple(_strings(spec.get("set") or [], where, "set"))
+    chosen = seeds or tuple(_ints(spec.get("seeds") or [0], where))
+    stages = _stages(spec.get("stages") or DEFAULT_STAGES, where)
+    metrics = _metrics(spec.get("metrics"), stages, where)
     sweep_name = name or str(spec.get("name") or (path.stem if path else "sweep"))
+    if not _NAME.fullmatch(sweep_name):
+        raise InputError(f"{where}: name {sweep_name!r}: one plain folder name under runs/ (letters, "
+                         "digits, '.', '_' and '-', not starting with '.')")
+    _count(design, axes, chosen, where, seeds is not None)
+    loader = _Loader(base, where, fixed, tuple(overrides or []))
     plotted = {key: [value for value, _ in values] for key, values in axes.items()}
+    labels = _axis_labels(list(axes))
     if design == "grid":
-        points, base_values = _grid(sweep_name, base, fixed, axes, chosen), {}
+        plans, base_values = _grid(axes, labels), {}
     else:
-        points, base_values = _one_at_a_time(sweep_name, base, fixed, axes, chosen, path)
-    return Sweep(sweep_name, str(path) if path else "command line", base, design, fixed, plotted,
+        plans, base_values = _one_at_a_time(axes, labels, loader, where)
+    points = _points(sweep_name, plans, chosen, loader, where)
+    return Sweep(sweep_name, str(path) if path else "command line", base, design, loader.fixed, plotted,
                  base_values, chosen, stages, metrics, tuple(points))
 
 
 Axis = list[tuple[Any, tuple[str, ...]]]  # per value: (as plotted, its dotted.key=value overrides)
 
 
-def _axes(axes: Any, path: Path | None) -> dict[str, Axis]:
+@dataclass(frozen=True)
+class _Plan:
+    """A point before its seed: its label, axis values, the axis values' parts (key, value,
+    overrides), the axes it enters, and its config (loaded once, for every seed)."""
+
+    label: str
+    values: dict[str, Any]
+    parts: tuple[tuple[str, Any, tuple[str, ...]], ...]
+    on_axes: tuple[str, ...]
+    config: Config | None = None
+
+
+def _axes(axes: Any, where: str) -> dict[str, Axis]:
     """Each axis's values with the overrides that set them: ``dotted.key: [values]``, or a
     name with ``{value: V, set: {dotted.key: v, ...}}`` values."""
     if not isinstance(axes, dict):
-        raise InputError(f"{path}: axes must be a mapping of dotted.key: [values]")
+        raise InputError(f"{where}: axes must be a mapping of dotted.key: [values]")
     parsed = {}
     for key, values in axes.items():
         if not isinstance(values, list) or not values:
-            raise InputError(f"{path}: axes.{key} must be a non-empty list of values")
+            raise InputError(f"{where}: axes.{key} must be a non-empty list of values")
         if not all(isinstance(value, dict) for value in values):
+            _not_run(key, key, where)
             parsed[key] = [(value, (f"{key}={_yaml(value)}",)) for value in values]
-            continue
-        if not _LABEL.fullmatch(str(key)):
-            raise InputError(f"{path}: axes.{key}: an axis name is letters, digits, '.', '_' and '-'")
-        parsed[key] = []
-        for value in values:
-            sets = value.get("set")
-            if set(value) != {"value", "set"} or not isinstance(sets, dict) or not sets:
-                raise InputError(f"{path}: axes.{key}: each value is {{value: V, set: {{dotted.key: v, ...}}}}")
-            parsed[key].append((value["value"], tuple(f"{k}={_yaml(v)}" for k, v in sets.items())))
+        else:
+            if not _NAME.fullmatch(str(key)):
+                raise InputError(f"{where}: axes.{key}: an axis name is letters, digits, '.', '_' and '-' "
+                                 "(not starting with '.')")
+            parsed[key] = []
+            for value in values:
+                sets = value.get("set")
+                if set(value) != {"value", "set"} or not isinstance(sets, dict) or not sets:
+                    raise InputError(f"{where}: axes.{key}: each value is "
+                                     "{value: V, set: {dotted.key: v, ...}}")
+                for dotted in sets:
+                    _not_run(key, dotted, where)
+                parsed[key].append((value["value"], tuple(f"{k}={_yaml(v)}" for k, v in sets.items())))
+        plotted = [value for value, _ in parsed[key]]
+        for index, value in enumerate(plotted):
+            # Equal values, or values written alike (the summaries and figures go by their text).
+            twins = [other for other in plotted[:index] if other == value or str(other) == str(value)]
+            if twins:
+                again = "" if twins[0] is value or repr(twins[0]) == repr(value) else f" (as {twins[0]!r})"
+                raise InputError(f"{where}: axes.{key}: the value {value!r} is listed twice{again}; "
+                                 "list each value once")
     return parsed
 
 
-def _grid(sweep: str, base: Path, fixed: tuple[str, ...], axes: dict[str, Axis],
-          seeds: tuple[int, ...]) -> list[Point]:
-    points = []
+def _not_run(axis: str, dotted: Any, where: str) -> None:
+    if str(dotted).split(".")[0] == "run":
+        raise InputError(f"{where}: axes.{axis}: {dotted}: run.* is each point's own (its folder and "
+                         "seed); sweep seeds with seeds:")
+
+
+def _count(design: str, axes: dict[str, Axis], seeds: tuple[int, ...], where: str, flag: bool) -> None:
+    """Refuse more than ``MAX_POINTS`` points, counted from the axes and seeds alone."""
+    sizes = [len(values) for values in axes.values()]
+    combinations = math.prod(sizes) if design == "grid" else 1 + sum(size - 1 for size in sizes)
+    if combinations * len(seeds) > MAX_POINTS:
+        shape = " x ".join([*map(str, sizes), f"{len(seeds)} seeds"]) if design == "grid" else \
+            f"{combinations} axis points x {len(seeds)} seeds"
+        raise InputError(f"{where}: the sweep would have {combinations * len(seeds)} points ({shape}); "
+                         f"at most {MAX_POINTS}: fewer {'--seeds' if flag else 'seeds'} or axis values")
+
+
+def _axis_labels(keys: list[str]) -> dict[str, str]:
+    """Each axis's name in point folders: the last part of its dotted key, or as many last parts
+    as tell it from every other axis (its whole key at most)."""
+    parts = {key: str(key).split(".") for key in keys}
+    labels = {}
+    for key in keys:
+        for n in range(1, len(parts[key]) + 1):
+            label = ".".join(parts[key][-n:])
+            if all(".".join(parts[other][-n:]) != label for other in keys if other != key):
+                break
+        labels[key] = label
+    return labels
+
+
+def _grid(axes: dict[str, Axis], labels: dict[str, str]) -> list[_Plan]:
+    plans = []
     keys = list(axes)
     for combination in itertools.product(*(range(len(axes[key])) for key in keys)):
-        chosen = [axes[key][index] for key, index in zip(keys, combination, strict=True)]
-        values = {key: value for key, (value, _) in zip(keys, chosen, strict=True)}
-        labels = [f"{_axis_label(key)}-{_label(values[key], index)}"
-                  for key, index in zip(keys, combination, strict=True)]
-        overrides = (*fixed, *(item for _, sets in chosen for item in sets))
-        points += [_point(sweep, base, "_".join(labels), values, seed, overrides, tuple(keys))
-                   for seed in seeds]
-    return points
+        chosen = [(key, *axes[key][index]) for key, index in zip(keys, combination, strict=True)]
+        values = {key: value for key, value, _ in chosen}
+        label = "_".join(f"{labels[key]}-{_label(values[key], index)}"
+                         for key, index in zip(keys, combination, strict=True))
+        plans.append(_Plan(label, values, tuple(chosen), tuple(keys)))
+    return plans
 
 
-def _one_at_a_time(sweep: str, base: Path, fixed: tuple[str, ...], axes: dict[str, Axis],
-                   seeds: tuple[int, ...], path: Path | None) -> tuple[list[Point], dict[str, Any]]:
+def _one_at_a_time(axes: dict[str, Axis], labels: dict[str, str], loader: _Loader,
+                   where: str) -> tuple[list[_Plan], dict[str, Any]]:
     """The base point, then each axis's other values with the rest at the base config's."""
-    reference = load_config(base, overrides=list(fixed), run="reference")
+    reference = loader.load()
     base_values, varied = {}, []
     for key, values in axes.items():
         for index, (value, sets) in enumerate(values):
-            if load_config(base, overrides=[*fixed, *sets], run="reference") == reference:
+            part = (key, value, sets)
+            config = loader.load((part,))
+            if config == reference:
                 base_values.setdefault(key, value)
             else:
-                varied.append((key, index, value, sets))
+                varied.append((key, index, part, config))
         if key not in base_values:
-            raise InputError(f"{path}: axes.{key}: one at a time, an axis lists the base config's own "
+            raise InputError(f"{where}: axes.{key}: one at a time, an axis lists the base config's own "
                              "value among its values (the point where the axes meet)")
-    points = [_point(sweep, base, "base", dict(base_values), seed, fixed, tuple(axes)) for seed in seeds]
-    for key, index, value, sets in varied:
-        label = f"{_axis_label(key)}-{_label(value, index)}"
-        points += [_point(sweep, base, label, {**base_values, key: value}, seed, (*fixed, *sets), (key,))
-                   for seed in seeds]
-    return points, base_values
+    plans = [_Plan("base", dict(base_values), (), tuple(axes), reference)]
+    for key, index, part, config in varied:
+        plans.append(_Plan(f"{labels[key]}-{_label(part[1], index)}", {**base_values, key: part[1]}, (part,),
+                           (key,), config))
+    return plans, base_values
 
 
-def _point(sweep: str, base: Path, label: str, values: dict[str, Any], seed: int,
-           overrides: tuple[str, ...], on_axes: tuple[str, ...]) -> Point:
-    name = f"{label}_seed-{seed}" if label else f"seed-{seed}"
-    config = load_config(base, overrides=list(overrides), seed=seed, run=f"{sweep}/{name}")
-    return Point(name, values, seed, overrides, on_axes, config)
+def _points(sweep: str, plans: list[_Plan], seeds: tuple[int, ...], loader: _Loader, where: str) -> list[Point]:
+    """Every plan at every seed, once it is sure no two share a folder: one config load per plan,
+    its seed and run name set per point (as ``load_config(seed=, run=)`` would)."""
+    names: dict[str, _Plan] = {}
+    for plan in plans:
+        for seed in seeds:
+            name = f"{plan.label}_seed-{seed}" if plan.label else f"seed-{seed}"
+            if not RUN_NAME.fullmatch(f"{sweep}/{name}"):
+                raise InputError(f"{where}: point {name!r}: not a plain folder name (letters, digits, '.', "
+                                 "'_' and '-'); rename the axis")
+            if name in names:
+                raise InputError(f"{where}: two points would both be runs/{sweep}/{name} ("
+                                 f"{_describe(names[name])} and {_describe(plan)}); give their axes or "
+                                 "values names that differ in letters, digits, '.', '_' or '-'")
+            names[name] = plan
+    points = []
+    for plan in plans:
+        config = plan.config or loader.load(plan.parts, f"point {plan.label}")
+        overrides = (*loader.fixed, *(item for _, _, sets in plan.parts for item in sets))
+        for seed in seeds:
+            name = f"{plan.label}_seed-{seed}" if plan.label else f"seed-{seed}"
+            run = dataclasses.replace(config.run, seed=seed, name=f"{sweep}/{name}")
+            points.append(Point(name, plan.values, seed, overrides, plan.on_axes,
+                                dataclasses.replace(config, run=run)))
+    return points
 
 
-def _axis_label(key: str) -> str:
-    return key.rsplit(".", 1)[-1]
+def _describe(plan: _Plan) -> str:
+    return ", ".join(f"{key}={value!r}" for key, value, _ in plan.parts) or "the base config"
+
+
+@dataclass(frozen=True)
+class _Loader:
+    """Loads the base config with the sweep's overrides, and says whose a failure is: the base
+    config's, a ``set:`` entry's, a ``--set``'s, an axis's or a combination's."""
+
+    base: Path
+    where: str
+    file_set: tuple[str, ...]
+    flag_set: tuple[str, ...]
+
+    @property
+    def fixed(self) -> tuple[str, ...]:
+        return (*self.file_set, *self.flag_set)
+
+    def load(self, parts: tuple[tuple[str, Any, tuple[str, ...]], ...] = (), at: str | None = None) -> Config:
+        overrides = [*self.fixed, *(item for _, _, sets in parts for item in sets)]
+        try:
+            return load_config(self.base, overrides=overrides, run="reference")
+        except InputError as exc:
+            raise self._blame(exc, parts, at) from None
+
+    def _fails(self, overrides: tuple[str, ...]) -> InputError | None:
+        try:
+            load_config(self.base, overrides=list(overrides), run="reference")
+        except InputError as exc:
+            return exc
+        return None
+
+    def _blame(self, exc: InputError, parts: tuple, at: str | None) -> InputError:
+        if (error := self._fails(())) is not None:
+            return error  # the base config's own: its message names its file
+        for index, item in enumerate(self.file_set):
+            if (error := self._fails(self.file_set[:index + 1])) is not None:
+                return InputError(f"{self.where}: set[{index}] {item!r}: {self._reason(error, item)}")
+        for index, item in enumerate(self.flag_set):
+            if (error := self._fails((*self.file_set, *self.flag_set[:index + 1]))) is not None:
+                return InputError(f"--set {item!r}: {self._reason(error, item)}")
+        for key, value, sets in parts:
+            if (error := self._fails((*self.fixed, *sets))) is not None:
+                named = not (len(sets) == 1 and sets[0].startswith(f"{key}="))
+                return InputError(f"{self.where}: axes.{key}{f' (value {value!r})' if named else ''}: "
+                                  f"{self._reason(error, *sets)}")
+        return InputError(f"{self.where}: {at or 'the sweep'}: {self._reason(exc)}")
+
+    def _reason(self, error: InputError, *items: str) -> str:
+        """The config's message without its prefix (the base file, or ``--set 'item'``)."""
+        text = str(error)
+        shown = [item[:80] + "..." if len(item) > 80 else item for item in items]  # as load_config shows it
+        for prefix in (f"{self.base}: ", *(f"--set {item!r}: " for item in [*items, *shown])):
+            if text.startswith(prefix):
+                return text[len(prefix):]
+        return text
 
 
 def _label(value: Any, index: int) -> str:
@@ -214,28 +371,75 @@ def _yaml(value: Any) -> str:
 
 
 def _read(path: Path) -> dict[str, Any]:
+    if path.is_dir():
+        raise InputError(f"{path} is a folder; {SWEEP_FILE}")
     try:
         spec = yaml.safe_load(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise InputError(f"{path} not found") from None
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: no such sweep file; {SWEEP_FILE}") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a UTF-8 text file; {SWEEP_FILE}") from None
+    except OSError as exc:
+        reason = exc.strerror or type(exc).__name__
+        raise InputError(f"{path}: cannot read it ({reason}); {SWEEP_FILE}") from None
+    except yaml.YAMLError as exc:
         raise InputError(f"{path} is not valid YAML ({str(exc).splitlines()[0]})") from None
     if not isinstance(spec, dict):
         raise InputError(f"{path}: a sweep file is a mapping ({', '.join(sorted(KEYS))})")
-    unknown = sorted(set(spec) - KEYS)
+    unknown = sorted(set(spec) - KEYS, key=str)
     if unknown:
         raise InputError(f"{path}: unknown key {unknown[0]!r} (known: {', '.join(sorted(KEYS))})")
     return spec
 
 
-def _strings(values: Any, path: Path | None, key: str) -> list[str]:
+def _base(path: Path, value: Any) -> Path:
+    """The sweep file's ``config:``, relative to it."""
+    if not isinstance(value, str) or not value:
+        raise InputError(f"{path}: config must be a config file's path, relative to the sweep file")
+    base = (path.parent / value).resolve()
+    if not base.is_file():
+        raise InputError(f"{path}: config: {value!r}: no such config file ({base}); the path is relative "
+                         "to the sweep file")
+    return base
+
+
+def _stages(values: Any, where: str) -> tuple[str, ...]:
+    """The sweep's stages, known ones only, in pipeline order (each once)."""
+    known = [item.command for item in STAGES]
+    for command in _strings(values, where, "stages"):
+        if command not in known:
+            raise InputError(f"{where}: stages: unknown stage {command!r} (one of {', '.join(known)})")
+    return tuple(command for command in known if command in values)
+
+
+def _metrics(values: Any, stages: tuple[str, ...], where: str) -> tuple[str, ...]:
+    """``<artifact>.<metric>`` names, each of an artifact a stage of the sweep writes (without
+    ``metrics:``, the default metrics the stages write)."""
+    written = [stage(command).artifact for command in stages if stage(command).artifact]
+    if not values:
+        return tuple(name for name in DEFAULT_METRICS if name.partition(".")[0] in written)
+    for name in _strings(values, where, "metrics"):
+        artifact, dot, key = name.partition(".")
+        if not (dot and key):
+            raise InputError(f"{where}: metrics: {name!r}: a metric is <artifact>.<metric>, e.g. "
+                             f"{written[0] if written else 'evaluation'}.<metric>")
+        if artifact not in written:
+            raise InputError(f"{where}: metrics: {name!r}: no stage of the sweep writes {artifact!r} "
+                             f"(its artifacts: {', '.join(written) or 'none'})")
+    return tuple(dict.fromkeys(values))
+
+
+def _strings(values: Any, where: str, key: str) -> list[str]:
     if not isinstance(values, (list, tuple)) or not all(isinstance(v, str) for v in values):
-        raise InputError(f"{path}: {key} must be a list of strings")
+        raise InputError(f"{where}: {key} must be a list of strings")
     return list(values)
 
 
-def _ints(values: Any, path: Path | None) -> list[int]:
+def _ints(values: Any, where: str) -> list[int]:
     if not isinstance(values, list) or not values or not all(
             isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in values):
-        raise InputError(f"{path}: seeds must be a non-empty list of non-negative integers")
+        raise InputError(f"{where}: seeds must be a non-empty list of non-negative integers")
+    if len(set(values)) != len(values):
+        twice = next(v for k, v in enumerate(values) if v in values[:k])
+        raise InputError(f"{where}: seeds: {twice} is listed twice; list each seed once")
     return values

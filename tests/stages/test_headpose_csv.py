@@ -73,6 +73,16 @@ def _cells(line: str, column: int, value: str) -> str:
     (lambda lines: lines[:3] + [_cells(lines[3], 5, "giraffe")] + lines[4:], ":4: unknown toy label 'giraffe'"),
     (lambda lines: lines[:4], "has 3 usable own samples (split 0); the protocols need at least 10"),
     (lambda lines: [lines[0], _cells(lines[1], 1, "2")] + lines[2:], ":2: split must be 0"),
+    (lambda lines: [lines[0], _cells(lines[1], 6, "inf")] + lines[2:], ":2: toy_x_m must be finite, got 'inf'"),
+    (lambda lines: lines[:2] + [_cells(lines[2], 9, "-Infinity")] + lines[3:],
+     ":3: extraction_s must be finite, got '-Infinity'"),
+    (lambda lines: lines[:2] + [_cells(lines[2], 2, "1e999")] + lines[3:],
+     ":3: head_x must be finite, got '1e999'"),
+    (lambda lines: lines[:3] + [_cells(lines[3], 10, "nan")] + lines[4:],
+     ":4: delay_estimated_s must be finite, got 'nan'"),
+    # A cell over csv's limit of 131,072 characters (a file that is not a headpose CSV).
+    (lambda lines: lines[:2] + [_cells(lines[2], 0, "x" * 131_073)] + lines[3:],
+     ":3: not readable as CSV (field larger than field limit (131072))"),
 ])
 def test_a_bad_file_is_one_line_naming_the_line_and_nothing_is_written(own_run, exported, tmp_path,
                                                                        capsys, edit, expect):
@@ -83,12 +93,37 @@ def test_a_bad_file_is_one_line_naming_the_line_and_nothing_is_written(own_run, 
     assert not (own_run.parent / "refused").exists()
 
 
-def test_a_bad_toys_file_is_refused(own_run, exported, tmp_path, capsys):
+@pytest.mark.parametrize("position", ["[0.1, 0.2]", "[.nan, 0.2, 0.6]", "[0.1, .inf, 0.6]", "[0.1, 0.2, -.inf]",
+                                      "[0.1, near, 0.6]", "[0.1, 0.2, 1" + "0" * 400 + "]", "[true, 0.2, 0.6]"])
+def test_a_bad_toys_file_is_refused(own_run, exported, tmp_path, capsys, position):
     bad = _bad(exported, tmp_path, lambda lines: lines)
-    (tmp_path / "bad_toys.yaml").write_text(yaml.safe_dump({"toys": {"LL": [0.1, 0.2]}}))
+    toys = yaml.safe_load(exported[1].read_text())["toys"]
+    text = "toys:\n" + "".join(f"  {name}: {position if name == 'M' else list(xyz)}\n"
+                               for name, xyz in toys.items())
+    (tmp_path / "bad_toys.yaml").write_text(text)
     assert main(["import-headpose", str(bad), *CI, "--run", "refused"]) == 2
-    err = capsys.readouterr().err.strip()
-    assert err.startswith(f"error: {tmp_path / 'bad_toys.yaml'}: toys.LL must be [x, y, z]")
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"error: {tmp_path / 'bad_toys.yaml'}: toys.M must be [x, y, z] "
+                                               "in m, three finite numbers, got "), err
+    assert len(err[0]) < 300
+    assert not (own_run.parent / "refused").exists()
+
+
+def test_a_csv_and_toys_with_a_byte_order_mark_read_as_without(exported, tmp_path):
+    """Spreadsheet programs start UTF-8 files with a byte-order mark: the same samples."""
+    import numpy as np
+
+    from jattn.artifacts import headpose_csv
+
+    csv_path, toys = exported
+    marked = tmp_path / "marked.csv"
+    marked.write_bytes(b"\xef\xbb\xbf" + csv_path.read_bytes())
+    (tmp_path / "marked_toys.yaml").write_bytes(b"\xef\xbb\xbf" + toys.read_bytes())
+    ours = headpose_csv.read(csv_path, toys)
+    theirs = headpose_csv.read(marked, tmp_path / "marked_toys.yaml")
+    assert ours.keys() == theirs.keys() and len(ours["subject"]) > 10
+    for key in ours:
+        np.testing.assert_array_equal(theirs[key], ours[key], err_msg=key)
 
 
 def test_the_traces_are_every_frame_as_nico_tracked_it(own_run, tmp_path):
