@@ -111,28 +111,71 @@ def visit_people(config: Config, subjects: list[SubjectConfig], noise: np.random
     tracker on her (the only rendering) and learn how still she looks (``episodes/stillness``);
     then ``visit(robot, audience, table, index, tracker)`` while she sits there (e.g. Nico
     points for her). The people. ``camera_seed``: the noise of Nico's camera."""
-    with Scene(config.world, camera_seed=camera_seed) as scene:
-        robot = Robot(scene, config, Arm.from_arrays(reach_model))
-        robot.pose_arm(np.zeros(6))
-        perceived = np.array(robot.perceive_toys())
-        true = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
-        table = Table(list(perceived), true, scene.true_link_position(f"{config.world.arm}_shoulder_link"))
-        person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
-        heads, eyes, faces, trackers = [], [], [], []
-        for index, subject in enumerate(subjects):
-            audience = engage(robot, person, behaviour.seat(config.caregiver, subject))
-            tracker, _, _ = calibrate(robot, audience, table, config.collect.calibration_frames,
-                                      config.collect.calibration_neighbours, noise)
-            audience = watch_still(robot, audience, noise, (tracker, noise))
-            heads.append(audience.head_m)
-            eyes.append(audience.eyes_m)
-            faces.append(audience.face_m)
-            trackers.append(tracker)
-            visit(robot, audience, table, index, tracker)
-    # Toy directions from Nico's eyes as they are while it looks at a caregiver.
-    stereo_sd = np.sqrt(np.mean((perceived - true) ** 2, axis=0))
-    return People(subjects, np.array(heads), np.array(eyes), trackers, true, perceived, np.mean(eyes, axis=0),
-                  config.caregiver, np.array(faces), stereo_sd)
+    with Visits(config, subjects, noise, reach_model, camera_seed) as visits:
+        for index in range(len(subjects)):
+            audience, tracker = visits.engage(index)
+            visit(visits.robot, audience, visits.table, index, tracker)
+        return visits.people()
+
+
+class Visits:
+    """``visit_people`` a caregiver at a time, its scene open between them (what the Gymnasium
+    environments step through). Made, it renders the survey; ``engage(index)`` seats the next
+    caregiver (in order), engages her, calibrates her tracker (``calibrate=False``: none, for
+    rendered tracking) and watches how still she is; ``people()`` once all are visited."""
+
+    def __init__(self, config: Config, subjects: list[SubjectConfig], noise: np.random.Generator,
+                 reach_model: dict[str, np.ndarray], camera_seed: tuple[int, str], calibrate: bool = True):
+        self.config, self.subjects, self.noise, self.calibrate = config, subjects, noise, calibrate
+        self.scene = Scene(config.world, camera_seed=camera_seed).__enter__()
+        try:
+            robot = Robot(self.scene, config, Arm.from_arrays(reach_model))
+            robot.pose_arm(np.zeros(6))
+            self.perceived = np.array(robot.perceive_toys())
+            self.true = np.array([self.scene.true_toy_positions()[name] for name in config.world.toys])
+        except BaseException:
+            self.close()
+            raise
+        self.robot = robot
+        self.table = Table(list(self.perceived), self.true,
+                           self.scene.true_link_position(f"{config.world.arm}_shoulder_link"))
+        self.person = self.scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
+        self.heads, self.eyes, self.faces, self.trackers = [], [], [], []
+
+    def engage(self, index: int) -> tuple[Audience, TrackerModel | None]:
+        if index != len(self.heads):
+            raise ValueError(f"caregivers are visited in order: {len(self.heads)} next, not {index}")
+        settings = self.config.collect
+        audience = engage(self.robot, self.person, behaviour.seat(self.config.caregiver, self.subjects[index]))
+        tracker = None
+        if self.calibrate:
+            tracker, _, _ = calibrate(self.robot, audience, self.table, settings.calibration_frames,
+                                      settings.calibration_neighbours, self.noise)
+        statistical = (tracker, self.noise) if tracker is not None else None
+        audience = watch_still(self.robot, audience, self.noise, statistical)
+        self.heads.append(audience.head_m)
+        self.eyes.append(audience.eyes_m)
+        self.faces.append(audience.face_m)
+        self.trackers.append(tracker)
+        return audience, tracker
+
+    def people(self) -> People:
+        # Toy directions from Nico's eyes as they are while it looks at a caregiver.
+        stereo_sd = np.sqrt(np.mean((self.perceived - self.true) ** 2, axis=0))
+        return People(self.subjects[:len(self.heads)], np.array(self.heads), np.array(self.eyes),
+                      self.trackers, self.true, self.perceived, np.mean(self.eyes, axis=0),
+                      self.config.caregiver, np.array(self.faces), stereo_sd)
+
+    def close(self) -> None:
+        if self.scene is not None:
+            self.scene.__exit__(None, None, None)
+            self.scene = None
+
+    def __enter__(self) -> Visits:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
 
 def rest_poses(people: People, subject: int, toys_m: np.ndarray, rng: np.random.Generator,
@@ -167,17 +210,24 @@ class CaregiverFrames:
     BLOCK_EVENTS = 64
 
     def __init__(self, config: Config, people: People, subject: int, p_valid: float, pause_s: float,
-                 noise: np.random.Generator):
+                 noise: np.random.Generator, observe: Callable[[np.ndarray], np.ndarray] | None = None,
+                 block_events: int = BLOCK_EVENTS):
+        """``observe``: her true head directions (n, 3) -> as Nico perceives them (NaN lost), in
+        time order; by default her tracker model with ``noise``. ``block_events``: events planned
+        at a time (the same draws whatever the number; 1 where observing renders)."""
+        self.block_events = block_events
         self.config, self.people, self.subject = config, people, subject
         self.p_valid, self.pause_s, self.noise = p_valid, pause_s, noise
+        self.observe = observe or (lambda directions: people.trackers[subject].observe(directions, noise))
         self.interesting = -1
         self.events = 0  # gaze events begun
-        self._frames: list[tuple[np.ndarray, int, int, bool]] = []  # (..., the event's first frame)
+        self.true_direction = np.full(3, np.nan)  # her head's this frame (scoring and pictures only)
+        self._frames: list[tuple[np.ndarray, int, int, bool, np.ndarray]] = []  # (..., first frame, truth)
 
     def step(self, rng: np.random.Generator) -> tuple[np.ndarray, int, int]:
         if not self._frames:
             self._plan(rng)
-        pose, attended, interesting, first = self._frames.pop()
+        pose, attended, interesting, first, self.true_direction = self._frames.pop()
         self.events += first
         return pose, attended, interesting
 
@@ -185,7 +235,7 @@ class CaregiverFrames:
         toys = range(len(self.people.toys_true_m))
         subject = self.people.subjects[self.subject]
         directions, labels = [], []
-        for _ in range(self.BLOCK_EVENTS):
+        for _ in range(self.block_events):
             fresh = [k for k in toys if k != self.interesting]
             self.interesting = fresh[int(rng.integers(len(fresh)))]
             attended = self.interesting
@@ -199,7 +249,8 @@ class CaregiverFrames:
             directions.append(plan.directions_at(times))
             on_toy = (times >= plan.rest_s) & (times < plan.leave_s)
             labels += [(attended if on_toy[k] else -1, self.interesting, k == 0) for k in range(len(times))]
-        perceived = self.people.trackers[self.subject].observe(np.concatenate(directions), self.noise)
-        frames = [(pose, attended, interesting, first)
-                  for pose, (attended, interesting, first) in zip(perceived, labels, strict=True)]
+        truth = np.concatenate(directions)
+        perceived = self.observe(truth)
+        frames = [(pose, attended, interesting, first, true)
+                  for pose, (attended, interesting, first), true in zip(perceived, labels, truth, strict=True)]
         self._frames = frames[::-1]  # popped from the end: in time order

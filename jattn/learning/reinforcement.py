@@ -307,57 +307,79 @@ class SyntheticCaregiver:
         return self.poses[self.attended], self.attended, self.interesting
 
 
+class GazeSession:
+    """The environment of one session, without the agent: the caregiver's frames, what Nico looks
+    at, habituation and the reward. ``Interaction`` drives it with the project's agent; the
+    Gymnasium environment ``jattn/GazeFollowing-v0`` (``jattn.envs``) with anyone's.
+
+    Made, it draws the first frame (Nico looking at her): ``pose`` is her perceived head pose
+    then. ``step(target)``: Nico's saccade to ``target`` (``LOOKING_AT_HER`` or a toy) takes
+    effect, the caregiver steps, and the frame's reward for what Nico now sees is returned.
+    ``attended`` and ``interesting`` are the truth of the frame, for the reward and the
+    counters only. ``rng`` drives the caregiver only."""
+
+    def __init__(self, parameters: ReinforcementParameters, toys: int, stream: CaregiverStream,
+                 rng: np.random.Generator, habituation: Habituation | None = None):
+        self.parameters, self.toys, self.stream, self.rng = parameters, toys, stream, rng
+        self.habituation = habituation or Habituation(toys + 1, parameters.habituation_time_steps,
+                                                      parameters.recovery_time_steps)
+        self.looking_at = LOOKING_AT_HER
+        self.pose, self.attended, self.interesting = stream.step(rng)
+
+    def step(self, target: int) -> float:
+        if not (target == LOOKING_AT_HER or 0 <= target < self.toys):
+            raise ValueError(f"target {target} is neither her ({LOOKING_AT_HER}) nor a toy 0..{self.toys - 1}")
+        parameters = self.parameters
+        self.looking_at = target
+        self.pose, self.attended, self.interesting = self.stream.step(self.rng)
+        if target == LOOKING_AT_HER:
+            return parameters.reward_face * self.habituation.look(self.toys)  # her face: the last stimulus
+        full = parameters.reward_interesting_toy if target == self.interesting else parameters.reward_other_toy
+        return full * self.habituation.look(target)
+
+
 class Interaction:
     """Nico and one caregiver, frame by frame, learning as it goes: ``advance(steps)`` resumes
     where the last call stopped (what Nico looks at, its pending action, habituation), so that
     splitting a session at a checkpoint does not change it.
 
     Nico starts looking at her. Each frame: the action chosen last frame takes effect (one
-    frame per saccade), the caregiver steps, Nico is rewarded for what it now sees and
-    learns. ``habituation`` (K toys then her face): a fresh one unless given; ``rng`` drives
-    the caregiver only.
+    frame per saccade), the caregiver steps, Nico is rewarded for what it now sees
+    (``GazeSession``) and learns. ``habituation`` (K toys then her face): a fresh one unless
+    given; ``rng`` drives the caregiver only.
     """
 
     def __init__(self, agent: GazeFollowingAgent, stream: CaregiverStream, rng: np.random.Generator,
                  habituation: Habituation | None = None):
-        parameters = agent.parameters
-        self.agent, self.stream, self.rng = agent, stream, rng
-        self.habituation = habituation or Habituation(agent.toys + 1, parameters.habituation_time_steps,
-                                                      parameters.recovery_time_steps)
-        self.looking_at = LOOKING_AT_HER
-        pose, self.attended, _ = stream.step(rng)
-        self.state = agent.state_of(pose, self.looking_at)
+        self.agent = agent
+        self.session = GazeSession(agent.parameters, agent.toys, stream, rng, habituation)
+        self.state = agent.state_of(self.session.pose, LOOKING_AT_HER)
         self.action = agent.act(self.state)
 
     def advance(self, steps: int) -> dict:
         """``steps`` more frames; their counters (as ``run`` returns them)."""
-        agent, stream, rng, habituation = self.agent, self.stream, self.rng, self.habituation
-        parameters, face = agent.parameters, agent.toys  # her face's index in ``habituation``
-        looking_at, attended, state, action = self.looking_at, self.attended, self.state, self.action
+        agent, session = self.agent, self.session
+        state, action = self.state, self.action
         reward_total = 0.0
         at_her = at_interesting = shifts = followed = 0
         for _ in range(steps):
+            looking_at = session.looking_at
             target = agent.target_of(action, looking_at)
             if looking_at == LOOKING_AT_HER and target != LOOKING_AT_HER:
                 shifts += 1
-                followed += target == attended  # her gaze as it was when Nico left her face
-            looking_at = target
-            pose, attended, interesting = stream.step(rng)
-            if looking_at == LOOKING_AT_HER:
+                followed += target == session.attended  # her gaze as it was when Nico left her face
+            reward = session.step(target)
+            if target == LOOKING_AT_HER:
                 at_her += 1
-                reward = parameters.reward_face * habituation.look(face)
-                next_state = agent.state_of(pose, looking_at)
+                next_state = agent.state_of(session.pose, target)
             else:
-                interest = looking_at == interesting
-                at_interesting += interest
-                full = parameters.reward_interesting_toy if interest else parameters.reward_other_toy
-                reward = full * habituation.look(looking_at)
-                next_state = agent.state_of(None, looking_at)
+                at_interesting += target == session.interesting
+                next_state = agent.state_of(None, target)
             next_action = agent.act(next_state)
             agent.learn(state, action, reward, next_state, next_action)
             reward_total += reward
             state, action = next_state, next_action
-        self.looking_at, self.attended, self.state, self.action = looking_at, attended, state, action
+        self.state, self.action = state, action
         return {
             "steps": steps,
             "reward_total": reward_total,

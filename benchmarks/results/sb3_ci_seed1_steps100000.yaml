@@ -1,0 +1,34 @@
+config: configs/ci.yaml
+seed: 1
+algorithm: dqn
+steps: 100000
+settings:
+  learning_starts: 100
+  exploration_fraction: 0.1
+  exploration_initial_eps: 1.0
+  exploration_final_eps: 0.05
+  target_update_interval: 10000
+  gamma: 0.459
+toys: 6
+chance: 0.16666666666666666
+test_trials: 40
+session_steps: 500
+rows:
+- steps: 300
+  events: 5
+  sb3_accuracy: 0.175
+  project_accuracy: 0.325
+- steps: 1000
+  events: 20
+  sb3_accuracy: 0.175
+  project_accuracy: 0.3
+- steps: 100000
+  events: 1969
+  sb3_accuracy: 0.45
+  project_accuracy: 0.55
+train_s: 117.54
+wall_s: 133.01
+versions:
+  stable-baselines3: 2.9.2
+  torch: 2.14.1+cu130
+  gymnasium: 1.4.0
