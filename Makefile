@@ -1,6 +1,10 @@
 # jattn: the pipeline as file targets. `make all` and `make test` work on a fresh machine:
 # the virtual environment is itself a target.
 PYTHON ?= python3
+# stages.mk makes several figures with one recipe (grouped targets, `&:`): GNU Make 4.3 or later.
+ifeq ($(filter grouped-target,$(.FEATURES)),)
+$(error GNU Make 4.3 or later is needed (this is $(MAKE_VERSION)): it makes several files with one recipe)
+endif
 # Independent rules at once, without typing -j: reach-curve, the figures and compare-learners run
 # beside the babble -> ... -> collect-headpose -> train-rbfn -> evaluate chain, one per core.
 # Output is grouped per rule (--output-sync): a stage's lines appear together when it ends, and
@@ -53,41 +57,54 @@ all: $(STAGE_TARGETS)
 fig8: $(FIGURES_compare_learners) $(RUNDIR)/report.md
 
 # Beyond the paper: Nico chooses which toy to point at, and when to stop (runs/<run>/active.*,
-# figures/active_curve.png; last tried it had not finished after 61 min beside other jobs). Not in
-# `make all`.
-active: $(INSTALLED) $(TARGET_train_reach) $(call section,run world point caregiver collect rbfn active)
-	$(JATTN) active $(COMMON) --jobs $(JOBS)
+# figures/active_curve.png). Not in `make all`. A file target (stages.mk): it reruns only when its
+# code, config sections or forward model changed.
+active: $(TARGET_active) $(FIGURES_active)
 
-# The same search of every learner's unsourced parameters (seeds 1000-1001, about 50 min on
-# 2 cores): its winners (learners_tuning.yaml, best_*) go into learners.* of the config by hand.
-tune-learners: $(INSTALLED) $(TARGET_train_reach) $(call section,run world point caregiver collect rbfn babble learners tuning)
-	$(JATTN) tune-learners $(COMMON) --jobs $(JOBS)
+# The same search of every learner's unsourced parameters (tuning.seeds): its winners
+# (learners_tuning.yaml, best_*) go into learners.* of the config by hand. Not in `make all`; a
+# file target, like active.
+tune-learners: $(TARGET_tune_learners)
 
-# Films of the run (runs/<run>/videos/*.mp4, about 1 min at default size): one robot-led
-# episode per caregiver style -- the one Fig. 4 shows -- each followed by a closed-loop trial
-# with the same caregiver. Not in `make all`.
-video: $(TARGET_collect_headpose) $(TARGET_train_rbfn)
+# Films of the run (runs/<run>/videos/*.mp4): one robot-led episode per caregiver style -- the
+# one Fig. 4 shows -- each followed by a closed-loop trial with the same caregiver. Not in
+# `make all`. Its names depend on the episodes it picks, so a stamp stands for them: it reruns
+# when the episodes, the networks, the world, the render settings or the code that replays and
+# draws them changed.
+VIDEO_STAMP := $(RUNDIR)/videos/.made
+video: $(VIDEO_STAMP)
+$(VIDEO_STAMP): $(TARGET_collect_headpose) $(TARGET_train_rbfn) $(call section,run world point caregiver collect rbfn render) \
+  $(SOURCES_collect_headpose) $(wildcard jattn/figures/video*.py)
 	$(JATTN) video $(COMMON) --closed-loop
+	@touch $@
 
 venv: $(INSTALLED)
 
 # Every rule that runs $(JATTN) or $(BIN)/... has this upstream (directly, through the config
 # stamps, or through the artifacts of the stages that have it), so it is made first, and once.
-$(INSTALLED): pyproject.toml
+# CONSTRAINTS=constraints.txt installs the exact versions the measured figures were made with
+# (constraints.txt); by default the newest the package index allows, within pyproject.toml's ranges.
+CONSTRAINTS ?=
+$(INSTALLED): pyproject.toml $(CONSTRAINTS)
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[test,cluster]'
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check $(if $(CONSTRAINTS),-c $(CONSTRAINTS)) \
+	  -e '.[test,cluster]'
 	touch $@
 
-# Runs on every make (even `make -n`: it only writes stamps, so a dry run shows the real
-# plan); a stamp whose section did not change keeps its time.
-$(STAMPS) &: FORCE $(INSTALLED)
-	+@$(BIN)/python -m jattn.sections $(CONFIG) $(RUNDIR)
+# Runs when a config file (the config, or one beside it that it may extend) is newer than the
+# stamps; a stamp whose section did not change keeps its time, so only the stages that read a
+# changed section rerun. `make -n` writes nothing: after a config edit its plan shows every stage
+# that reads any section, as it cannot know which section changed without writing the stamps.
+CONFIG_FILES := $(sort $(CONFIG) $(wildcard $(dir $(CONFIG))*.yaml))
+$(STAMPS) &: $(CONFIG_FILES) $(INSTALLED)
+	@$(BIN)/python -m jattn.sections $(CONFIG) $(RUNDIR)
 
 # After a change to the registry: `make registry` rewrites stages.mk (a test checks it is current).
 registry: $(INSTALLED)
 	$(BIN)/python -m jattn.registry makefile > stages.mk
 
-figures: $(TARGET_render)
+# Every figure of `make all` (figures/*.png), with the stages they are drawn from.
+figures: $(filter $(RUNDIR)/figures/%,$(STAGE_TARGETS))
 
 test: $(INSTALLED)
 	$(BIN)/python -m pytest -q

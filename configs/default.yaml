@@ -1,5 +1,5 @@
 # jattn default configuration: the experiment of Doniec, Sun & Scassellati (2006).
-# Units: SI (m, rad, s) unless a key says _deg / _px. Robot frame (DESIGN §4): origin at the
+# Units: SI (m, rad, s) unless a key says _deg / _px. Robot frame (docs/design.md §3): origin at the
 # left camera, X toward the right camera, Y down, Z forward toward the caregiver.
 
 run:
@@ -43,7 +43,7 @@ world:
     depth_m: 0.85
     width_m: 1.0
     rgb: [0.55, 0.50, 0.45]   # unsaturated, so it never passes for a toy
-  # The six toys of Fig. 2, read as in DESIGN §5: front row z = 0.35 m, middle z = 0.55 m,
+  # The six toys of Fig. 2, read as in docs/design.md §4: front row z = 0.35 m, middle z = 0.55 m,
   # back z = 0.75 m; neighbours 250 mm apart (paper IV-B), all at the same Y (on the table).
   # Each toy is a ball of a distinct saturated hue (>= 15 OpenCV hue units from any other
   # colour in the scene) so that colour segmentation tells them apart; radius 4 cm is the
@@ -158,7 +158,7 @@ curve:
   reach_targets: 10
 
 caregiver:
-  # An adult seated across the table (DESIGN §5): head ~1 m along Z, above Nico's eye level.
+  # An adult seated across the table (docs/design.md §4): head ~1 m along Z, above Nico's eye level.
   head_centre_m: [0.02, -0.22, 1.05]
   # The person reads Nico's point as a direction (the toy nearest in angle to the
   # shoulder->hand ray); a second toy within 3 deg of as near is a coin flip -- observers'
@@ -250,7 +250,7 @@ collect:
   calibration_neighbours: 5    # the bias: the mean error of the 5 nearest calibration poses
 
 rbfn:
-  # The joint-attention network (DESIGN §7): head pose (unit vector) -> toy position (m).
+  # The joint-attention network (docs/design.md §6): head pose (unit vector) -> toy position (m).
   # spread: where a unit answers 0.5, in head-pose vector distance (~rad: 0.05 ~ 3 deg,
   # 0.8 ~ 46 deg -- from finer than the tracker to wider than the whole toy layout).
   spreads: [0.02, 0.03, 0.05, 0.08, 0.12, 0.2, 0.3, 0.5, 0.8]

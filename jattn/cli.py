@@ -1,4 +1,4 @@
-"""The ``jattn`` command line: a command per stage of ``jattn.registry`` (DESIGN §9), and ``draw``.
+"""The ``jattn`` command line: a command per stage of ``jattn.registry`` (docs/design.md §7), and ``draw``.
 
 Every stage command takes the same options (config, run, overrides, seed, verbose,
 quiet) and its own from the registry; it loads the config and the upstream

@@ -286,7 +286,7 @@ class CollectConfig:
 
 @dataclass(frozen=True)
 class RbfnConfig:
-    """``train-rbfn``: the joint-attention network and its (spread, goal) selection (DESIGN §7)."""
+    """``train-rbfn``: the joint-attention network and its (spread, goal) selection (docs/design.md §6)."""
 
     spreads: tuple[float, ...] = _range(gt=0, default=(0.02, 0.03, 0.05, 0.08, 0.12, 0.2, 0.3, 0.5, 0.8))
     goals: tuple[float, ...] = _range(ge=0, default=(0.0, 1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2))

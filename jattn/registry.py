@@ -195,8 +195,8 @@ STAGES: tuple[Stage, ...] = (
           "the comparison does not report.", "jattn.stages.tune_learners", "learners_tuning",
           ("run", "world", "point", "caregiver", "collect", "rbfn", "babble", "learners", "tuning"),
           inputs=(Input("reach_model"),),
-          options=(Option("--jobs", "Candidates scored in parallel processes.", int, minimum=1,
-                          keyword="jobs"),),
+          options=(Option("--jobs", "Candidates scored in parallel processes (default: 2, or 1 on one core); "
+                          "the same artifact whatever the number.", int, minimum=1, keyword="jobs"),),
           summary=("score_default_active", "score_best_active", "score_default_passive", "score_best_passive",
                    "score_default_reinforcement", "score_best_reinforcement"),
           in_all=False),
@@ -213,7 +213,8 @@ STAGES: tuple[Stage, ...] = (
           "per seed; active_curve.png.", "jattn.stages.active", "active",
           ("run", "world", "point", "caregiver", "collect", "rbfn", "active"),
           inputs=(Input("reach_model"),),
-          options=(Option("--jobs", "Seeds run in parallel processes.", int, minimum=1, keyword="jobs"),),
+          options=(Option("--jobs", "Seeds run in parallel processes (default: 2, or 1 on one core); the same "
+                          "artifact whatever the number.", int, minimum=1, keyword="jobs"),),
           figures=(Figure("jattn.figures.active:draw", ("figures/active_curve.png",)),),
           summary=("uniform_same_at_budget", "uniform_mixed_at_budget", "point_s_mean",
                    "stop_samples_median_uniform", "stop_true_accuracy_median_uniform"),

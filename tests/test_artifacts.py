@@ -20,9 +20,16 @@ def test_round_trip_and_provenance(tmp_path):
     _write(tmp_path)
     artifact = load_artifact(tmp_path, "babble", "jattn.babble/1")
     np.testing.assert_array_equal(artifact.arrays["joint_angles"], np.ones((3, 6)))
-    for key in ("schema", "jattn_version", "created_utc", "git", "seed", "config",
+    for key in ("schema", "jattn_version", "created_utc", "git", "versions", "seed", "config",
                 "config_sha256", "inputs", "npz_sha256", "metrics"):
         assert key in artifact.meta
+    import numpy
+    import scipy
+
+    versions = artifact.meta["versions"]
+    assert versions["numpy"] == numpy.__version__ and versions["scipy"] == scipy.__version__
+    assert set(versions) == {"python", "numpy", "scipy", "scikit-learn", "pybullet", "opencv-python-headless"}
+    assert all(versions.values()), versions
     assert artifact.metrics == {"samples": 3}
     assert not list(tmp_path.glob(".*.tmp")), "temporary files must not be left behind"
 

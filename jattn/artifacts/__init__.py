@@ -18,6 +18,7 @@ import datetime as _dt
 import hashlib
 import io
 import os
+import platform
 import subprocess
 import tempfile
 import zipfile
@@ -110,6 +111,7 @@ def write_artifact(
         "jattn_version": __version__,
         "created_utc": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
         "git": git_state(),
+        "versions": library_versions(),
         "seed": int(seed),
         "config": _plain(config),
         "config_sha256": config_digest(config),
@@ -352,6 +354,25 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
     """Atomically write any output file (figures, reports) the same way artifacts are written."""
     path.parent.mkdir(parents=True, exist_ok=True)
     _atomic_write(path, data)
+
+
+# What the bytes depend on beyond jattn's code: "same config and seed, same bytes" holds with
+# the same versions of these (and the same BLAS).
+LIBRARIES = ("numpy", "scipy", "scikit-learn", "pybullet", "opencv-python-headless")
+
+
+def library_versions() -> dict[str, str | None]:
+    """Python's version and the installed versions of ``LIBRARIES`` (None: not installed), read
+    from the installed distributions without importing them."""
+    from importlib import metadata
+
+    versions: dict[str, str | None] = {"python": platform.python_version()}
+    for name in LIBRARIES:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = None
+    return versions
 
 
 def git_state() -> dict[str, Any]:

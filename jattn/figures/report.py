@@ -1,4 +1,4 @@
-"""``runs/<run>/report.md``: every number of DESIGN §12, the paper's beside jattn's, with the figures.
+"""``runs/<run>/report.md``: every number of docs/design.md §8, the paper's beside jattn's, with the figures.
 
 Written by ``jattn evaluate`` from the run's artifacts (their recorded metrics and
 config) and ``data/paper.yaml``; nothing here computes a result.
@@ -170,7 +170,7 @@ def _paper_table(m: dict, headpose: Artifact, paper: dict, seeds: dict | None = 
               "same-subject recognition (80/20)": ("evaluation.same_subject_accuracy", "%"),
               "cross-subject recognition": ("evaluation.cross_subject_accuracy", "%"),
               "mixed, five subjects (100/100)": ("evaluation.mixed_accuracy", "%")}
-    lines = ["## The paper's numbers (DESIGN §12)", "", "| quantity | paper | jattn | over seeds |",
+    lines = ["## The paper's numbers (docs/design.md §8)", "", "| quantity | paper | jattn | over seeds |",
              "|---|---|---|---|"]
     lines += [f"| {name} | {ours_paper} | {ours} | "
               f"{sweep_report.over_seeds(seeds, *spread[name]) if name in spread else ''} |"

@@ -1,7 +1,7 @@
 """A radial-basis-function network grown like MATLAB's ``newrb``, as a scikit-learn regressor.
 
 Gaussian units phi(x) = exp(-(b |x - c|)^2) with bias b = sqrt(ln 2) / spread, so a
-unit answers 0.5 at distance ``spread`` from its centre (DESIGN §7). Training
+unit answers 0.5 at distance ``spread`` from its centre (docs/design.md §6). Training
 starts from the output bias alone and, round by round, adds as a centre the
 training input whose unit most reduces the squared error -- found by orthogonal
 least squares (Chen, Cowan & Grant 1991) over all remaining candidates -- until

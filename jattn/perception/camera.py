@@ -1,7 +1,7 @@
 """Pinhole camera models derived from the very matrices the renderer draws with.
 
 OpenCV convention (x right, y down, z forward), extrinsics relative to the robot
-frame (itself OpenCV-like, DESIGN §4). Pixel (u, v) = (column, row), with the
+frame (itself OpenCV-like, docs/design.md §3). Pixel (u, v) = (column, row), with the
 centre of the top-left pixel at (0, 0).
 """
 

@@ -26,6 +26,7 @@ over the seeds.
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
@@ -47,13 +48,14 @@ SCHEMA = "jattn.active/2"  # 2: crossings of fixed levels per seed, point_s
 REASONS = ("target", "no gain", "budget")  # stop_reason_* codes
 
 
-def run(config: Config, reach_model: Artifact, jobs: int = 1, progress: Progress = no_progress
+def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress: Progress = no_progress
         ) -> tuple[dict[str, np.ndarray], dict]:
     settings = config.active
     if not config.caregiver.subjects:
         raise InputError("caregiver.subjects is empty: active needs the people to point for")
     began = time.perf_counter()
     results = []  # joblib runs one job in this process
+    jobs = jobs or min(2, os.cpu_count() or 1)  # the same artifact whatever the number
     for result in Parallel(n_jobs=min(jobs, len(settings.seeds)), return_as="generator")(
             delayed(one_seed)(config, seed, reach_model.arrays) for seed in settings.seeds):
         results.append(result)

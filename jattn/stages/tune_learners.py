@@ -27,6 +27,7 @@ config currently holds.
 from __future__ import annotations
 
 import math
+import os
 import warnings
 
 import numpy as np
@@ -101,7 +102,7 @@ def curve(learner: str, config: Config, world: race.World, setting: dict) -> lis
     return race.reinforcement_curve(config, world, chosen, "mixed")[0]
 
 
-def run(config: Config, reach_model: Artifact, jobs: int = 1, progress: Progress = no_progress
+def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress: Progress = no_progress
         ) -> tuple[dict[str, np.ndarray], dict]:
     settings = config.tuning
     overlap = sorted(set(settings.seeds) & set(config.learners.seeds))
@@ -123,6 +124,7 @@ def run(config: Config, reach_model: Artifact, jobs: int = 1, progress: Progress
         worlds[seed] = race.build_world(config, seed, reach_model)
         tick()
     results = []  # joblib runs one job in this process
+    jobs = jobs or min(2, os.cpu_count() or 1)  # the same artifact whatever the number
     for result in Parallel(n_jobs=jobs, return_as="generator")(
             delayed(curve)(name, config, worlds[seed], drawn[name][index]) for name, index, seed in tasks):
         results.append(result)

@@ -1,6 +1,6 @@
 """The one conversion between PyBullet's world frame and the paper's robot frame.
 
-Robot frame (paper IV-B, DESIGN §4): origin at the left camera's focal point
+Robot frame (paper IV-B, docs/design.md §3): origin at the left camera's focal point
 with Nico's head and eyes at home, X toward the right camera, Y down, Z forward
 toward the caregiver -- OpenCV's camera convention. PyBullet's world is Z up and
 Nico faces world +X with its left toward world +Y, so

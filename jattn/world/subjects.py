@@ -6,7 +6,7 @@ Per episode (all times in s from the episode start, 10 Hz frames):
    from Nico's shoulder is nearest in angle to the ray through its hand -- observers
    read a point as a direction, with a bias of about 3 deg (Bangerter & Oppenheimer
    2006). When a second toy is within ``ambiguity_deg`` of as near, it is a coin flip
-   (DESIGN §6). (Distance from the ray instead would favour near toys: a few degrees
+   (docs/design.md §5). (Distance from the ray instead would favour near toys: a few degrees
    of pointing error at the far rabbit would hand it to the pig in front.)
 2. **How far.** The head covers only ``head_share`` of the gaze shift from Nico's
    eyes to the toy; the eyes do the rest (Guitton & Volle 1987; head movers and

@@ -59,7 +59,7 @@ HEAD_JOINTS: tuple[JointSpec, ...] = (
     JointSpec("right_eye_yaw", *_deg(-35, 35)),
 )
 
-# Arm: 6 DOF, two each at shoulder, elbow and wrist (paper III; DESIGN §5). At zero the arm
+# Arm: 6 DOF, two each at shoulder, elbow and wrist (paper III; docs/design.md §4). At zero the arm
 # hangs straight down; flexion raises it forward, abduction raises it sideways.
 ARM_JOINTS: tuple[tuple[str, float, float], ...] = (
     ("shoulder_flexion", *_deg(-40, 170)),
