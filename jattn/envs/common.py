@@ -129,23 +129,29 @@ class LiveScene:
         return poses
 
     def picture(self, her_direction: np.ndarray, look_at_m: np.ndarray, caption: tuple[str, str]) -> np.ndarray:
-        """The observer's view and Nico's eyes, as ``jattn video`` composes them (RGB uint8)."""
-        from jattn.figures import video_frames as draw
-        from jattn.figures.video import OBSERVER_VFOV_DEG
-
-        if np.all(np.isfinite(her_direction)):
-            self.person.face(her_direction)
-        self.robot.look_at(look_at_m)
-        render = self.config.render
-        observer = draw.label_panel(self.scene.observer_image(render.video_eye_m, render.video_target_m,
-                                                              render.width_px, render.height_px,
-                                                              OBSERVER_VFOV_DEG), "observer")
-        left, right = self.robot.eye_images()
-        strip = np.full((24, 8, 3), 255, np.uint8)
-        return draw.compose(observer, draw.label_panel(left, "Nico's left eye"),
-                            draw.label_panel(right, "right eye"), strip, caption)
+        return picture(self.config, self.robot, self.person, her_direction, look_at_m, caption)
 
     def close(self) -> None:
         if self.scene is not None:
             self.scene.__exit__(None, None, None)
             self.scene = None
+
+
+def picture(config: Config, robot, person, her_direction: np.ndarray, look_at_m: np.ndarray,
+            caption: tuple[str, str]) -> np.ndarray:
+    """The observer's view and Nico's eyes, as ``jattn video`` composes them (RGB uint8): her head
+    turned to ``her_direction`` (NaN: as it is), Nico looking at ``look_at_m``."""
+    from jattn.figures import video_frames as draw
+    from jattn.figures.video import OBSERVER_VFOV_DEG
+
+    if np.all(np.isfinite(her_direction)):
+        person.face(her_direction)
+    robot.look_at(look_at_m)
+    render = config.render
+    observer = draw.label_panel(robot.scene.observer_image(render.video_eye_m, render.video_target_m,
+                                                           render.width_px, render.height_px,
+                                                           OBSERVER_VFOV_DEG), "observer")
+    left, right = robot.eye_images()
+    strip = np.full((24, 8, 3), 255, np.uint8)
+    return draw.compose(observer, draw.label_panel(left, "Nico's left eye"),
+                        draw.label_panel(right, "right eye"), strip, caption)

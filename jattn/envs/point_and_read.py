@@ -106,17 +106,16 @@ class PointAndReadEnv(gym.Env):
     def render(self):
         if self.render_mode != "rgb_array" or self.visits is None or self.caregiver < 0:
             return None
-        live = common.LiveScene.__new__(common.LiveScene)  # the visits' own scene, as it stands
-        live.config, live.scene, live.robot, live.person = (self.config, self.visits.scene, self.visits.robot,
-                                                            self.visits.person)
         names = list(self.config.world.toys)
         if self._last is None:
-            return live.picture(np.full(3, np.nan), self.audience.face_m,
-                                (f"PointAndRead-v0: caregiver {self.caregiver}", "Nico looks at her"))
-        pointed, hers = names[self._last.toy], names[self._last.attended]
-        return live.picture(np.full(3, np.nan), self.audience.face_m,
-                            (f"PointAndRead-v0: caregiver {self.caregiver}, point {self._points}",
-                             f"Nico pointed at toy {pointed}; she looked at toy {hers}"))
+            caption = (f"PointAndRead-v0: caregiver {self.caregiver}", "Nico looks at her")
+        else:
+            pointed, hers = names[self._last.toy], names[self._last.attended]
+            caption = (f"PointAndRead-v0: caregiver {self.caregiver}, point {self._points}",
+                       f"Nico pointed at toy {pointed}; she looked at toy {hers}")
+        # The visits' own scene as it stands: her head where the last episode left it.
+        return common.picture(self.config, self.visits.robot, self.visits.person, np.full(3, np.nan),
+                              self.audience.face_m, caption)
 
     def close(self) -> None:
         if self.visits is not None:
