@@ -8,6 +8,7 @@ from tests.conftest import ROOT
 
 PAGE = re.compile(r"docs/([A-Za-z0-9_-]+\.md)")
 SECTION = re.compile(r"docs/design\.md §(\d+)")
+OLD = "DESIGN" + " §"  # the design document that was never in the repository (spelt apart: not a citation)
 
 
 def _tracked() -> list:
@@ -22,7 +23,7 @@ def test_every_page_and_design_section_cited_exists():
     cited_pages, cited_sections = set(), set()
     for path in _tracked():
         text = path.read_text(encoding="utf-8", errors="replace")
-        assert "DESIGN §" not in text, f"{path}: cites a design document that is not in the repository"
+        assert OLD not in text, f"{path}: cites a design document that is not in the repository"
         cited_pages |= {(page, path) for page in PAGE.findall(text)}
         cited_sections |= {(number, path) for number in SECTION.findall(text)}
     missing = [f"{path}: docs/{page}" for page, path in cited_pages if not (ROOT / "docs" / page).is_file()]
