@@ -16,6 +16,7 @@ from __future__ import annotations
 import errno
 import fcntl
 import os
+import re
 import sys
 import tempfile
 import time
@@ -73,29 +74,43 @@ def writing(run_dir: Path, artifact: str, command: str) -> Iterator[None]:
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            holder = _holder(handle)
-            raise InputError(f"{run_dir / artifact}.npz is being written by {holder}; wait for it to "
-                             "finish, or write to another run with --run NAME") from None
+            raise InputError(f"{run_dir / artifact}.npz is being written by {_holder(handle)}; wait for it "
+                             "to finish, or write to another run with --run NAME") from None
         os.ftruncate(handle, 0)
         os.pwrite(handle, f"pid {os.getpid()} (`{command}`)\n".encode(), 0)
-        yield
-    except BaseException:
-        if new:  # a run this writer began and did not write: leave no empty folder behind
-            _remove_empty(new, (path, run_dir / ".lock"))
-        raise
+        try:
+            yield
+        except BaseException:
+            if new:  # a run this writer began and did not write: leave no empty folder behind
+                _remove_empty(new, (path, run_dir / ".lock"))
+            raise
+        finally:
+            os.ftruncate(handle, 0)  # still held: the next writer's rival never reads this one
     finally:
-        os.close(handle)
+        os.close(handle)  # releases the lock
 
 
 def _holder(handle: int) -> str:
-    """Who holds the lock, as it wrote itself into the file (at once after taking it: a moment's
-    wait covers a holder that has the lock but has not written yet)."""
+    """Who holds the lock, as it wrote itself into the file at once after taking it. A moment's
+    wait covers a holder that has the lock but has not written yet (the file is empty, or names a
+    writer that was killed and is no more)."""
     for _ in range(100):
         text = os.pread(handle, 200, 0).decode("utf-8", "replace").strip()
-        if text:
+        named = re.match(r"pid (\d+)", text)
+        if named and _alive(int(named.group(1))):
             return text
         time.sleep(0.01)
     return "another process"
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's: alive
+        return True
+    return True
 
 
 def _remove_empty(folders: list[Path], own: tuple[Path, ...]) -> None:
