@@ -25,7 +25,17 @@ MAKEFLAGS += --jobs=$(NPROC) --output-sync=target
 endif
 endif
 CONFIG ?= configs/default.yaml
-RUN ?= $(basename $(notdir $(CONFIG)))
+# The run folder is the config's run.name, as for `jattn --config CONFIG`. It is read before the
+# virtual environment exists (make -n on a fresh clone), by a reader of the standard library
+# only (jattn/run_name.py); the stamp rule checks it against the full loader before any stage.
+# RUN=NAME on the command line names another folder.
+ifeq ($(origin RUN),undefined)
+RUN := $(shell $(PYTHON) -m jattn.run_name $(CONFIG))
+ifeq ($(RUN),)
+$(error make could not read run.name from $(CONFIG) (the line above says why); pass RUN=NAME)
+endif
+RUN_CHECK := $(RUN)
+endif
 VENV := .venv
 BIN := $(VENV)/bin
 INSTALLED := $(VENV)/.installed
@@ -52,8 +62,7 @@ section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 # compare-learners (Fig. 8) has added its section.
 all: $(STAGE_TARGETS)
 
-# Fig. 8 measured: the three learners, each seed its own world and people (about 16 min at
-# default size on 2 cores, 930 s of CPU).
+# Fig. 8 measured: the three learners, each seed its own world and people.
 fig8: $(FIGURES_compare_learners) $(RUNDIR)/report.md
 
 # Beyond the paper: Nico chooses which toy to point at, and when to stop (runs/<run>/active.*,
@@ -97,7 +106,7 @@ $(INSTALLED): pyproject.toml $(CONSTRAINTS)
 # that reads any section, as it cannot know which section changed without writing the stamps.
 CONFIG_FILES := $(sort $(CONFIG) $(wildcard $(dir $(CONFIG))*.yaml))
 $(STAMPS) &: $(CONFIG_FILES) $(INSTALLED)
-	@$(BIN)/python -m jattn.sections $(CONFIG) $(RUNDIR)
+	@$(BIN)/python -m jattn.sections $(CONFIG) $(RUNDIR) $(RUN_CHECK)
 
 # After a change to the registry: `make registry` rewrites stages.mk (a test checks it is current).
 registry: $(INSTALLED)
@@ -120,23 +129,25 @@ bench: $(INSTALLED) $(RUNDIR)/reach_model.npz $(RUNDIR)/rbfn.npz
 	$(BIN)/python benchmarks/bench_reach.py --config $(CONFIG) --run $(RUN)
 	$(BIN)/python benchmarks/bench_attention.py --config $(CONFIG) --run $(RUN)
 
-# Pointing over 20 babbling seeds (babble -> train-reach -> point each); about 8 min on 2 cores.
+# Pointing over 20 babbling seeds (babble -> train-reach -> point each).
 bench-seeds: $(INSTALLED)
 	$(BIN)/python benchmarks/bench_pointing_seeds.py --config $(CONFIG) --seeds 0-19 --jobs 2
 
 # The whole pipeline over five seeds (configs/sweeps/seeds.yaml) -> runs/seeds/sweep.{csv,yaml};
-# a rerun does only what is missing. JOBS points at once. Both sweeps are read by the default
-# run's report.md, redrawn after them when that run exists.
+# a rerun does only what is missing. JOBS points at once. Both sweeps are read by the run's
+# report.md, redrawn after them when that run exists. CONFIG's sweeps: runs/seeds and runs/caregiver for the default run, runs/<run>-seeds and
+# runs/<run>-caregiver for another (where its report looks: jattn/figures/sweep_report.py).
 JOBS ?= 2
-REDRAW_REPORT := if [ -f runs/default/evaluation.npz ]; then $(JATTN) draw evaluate --config configs/default.yaml; fi
+SWEEP_PREFIX := $(if $(filter default,$(RUN)),,$(RUN)-)
+REDRAW_REPORT := if [ -f $(RUNDIR)/evaluation.npz ]; then $(JATTN) draw evaluate $(COMMON); fi
 seeds: $(INSTALLED)
-	$(JATTN) sweep configs/sweeps/seeds.yaml --jobs $(JOBS)
+	$(JATTN) sweep configs/sweeps/seeds.yaml --config $(CONFIG) --name $(SWEEP_PREFIX)seeds --jobs $(JOBS)
 	@$(REDRAW_REPORT)
 
 # Each invented caregiver parameter varied alone, five seeds, new people per seed
 # (configs/sweeps/caregiver.yaml) -> runs/caregiver/sweep.{csv,yaml} and figures/<axis>.png.
 sensitivity: $(INSTALLED)
-	$(JATTN) sweep configs/sweeps/caregiver.yaml --jobs $(JOBS)
+	$(JATTN) sweep configs/sweeps/caregiver.yaml --config $(CONFIG) --name $(SWEEP_PREFIX)caregiver --jobs $(JOBS)
 	@$(REDRAW_REPORT)
 
 # Speed-up of `jattn sweep --jobs 2` over `--jobs 1` on the ci pipeline over seeds 0-3.

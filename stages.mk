@@ -9,7 +9,7 @@ STAGE_TARGETS := $(RUNDIR)/babble.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointi
 # What every rule runs: the CLI, a stage's execution, the registry, the config.
 SOURCES_cli := jattn/__init__.py jattn/artifacts/__init__.py jattn/artifacts/run_folder.py jattn/cli.py \
   jattn/config.py jattn/core/__init__.py jattn/core/errors.py jattn/core/progress.py jattn/execution.py \
-  jattn/registry.py jattn/world/__init__.py jattn/world/bullet.py
+  jattn/registry.py jattn/run_name.py jattn/world/__init__.py jattn/world/bullet.py
 
 # babble: Motor babbling: random arm poses, the hand located by stereo vision.
 TARGET_babble := $(RUNDIR)/babble.npz

@@ -133,7 +133,9 @@ def draw(
 def sweep(
     file: Annotated[Path | None, typer.Argument(help="Sweep file (configs/sweeps/*.yaml) [default: the "
                                                 "whole pipeline of --config over --seeds].")] = None,
-    config: ConfigOpt = DEFAULT_CONFIG,
+    config: Annotated[Path | None, typer.Option("--config", help="Base config [default: the file's "
+                                                "config:, else configs/default.yaml]; given, it "
+                                                "replaces the file's.")] = None,
     seeds: Annotated[str | None, typer.Option("--seeds", help="Seeds, e.g. 0-3 or 0,2,5 [default: the "
                                               "file's, else 0].")] = None,
     jobs: Annotated[int, typer.Option("--jobs", min=1, help="Points run in parallel processes.")] = 1,

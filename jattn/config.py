@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import re
 import types
 import typing
 from dataclasses import dataclass, field
@@ -21,6 +20,7 @@ from typing import Any, Literal
 import yaml
 
 from jattn.core.errors import InputError
+from jattn.run_name import RUN_NAME, RUN_NAME_RULE
 
 
 def _range(*, ge: float | None = None, gt: float | None = None, le: float | None = None,
@@ -453,10 +453,6 @@ def load_config(path: Path, overrides: list[str] | None = None,
     return config
 
 
-_PLAIN = r"[A-Za-z0-9_-][A-Za-z0-9._-]*"
-RUN_NAME = re.compile(rf"{_PLAIN}(/{_PLAIN})?")
-RUN_NAME_RULE = ("a run is one plain folder name under runs/ (letters, digits, '-', '_' and '.', "
-                 "not starting with '.'), or a sweep's point: SWEEP/POINT")
 
 
 def _check_together(config: Config, path: Path) -> None:

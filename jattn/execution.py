@@ -3,6 +3,7 @@ command does, and what a sweep does for each of its points."""
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -62,12 +63,14 @@ def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, An
     module = item.load()
     with writing(run_dir, item.artifact, f"jattn {item.command}"):
         data = {inp.artifact: artifacts[inp.artifact] for inp in item.inputs if inp.to_run}
+        began = time.perf_counter()
         arrays, metrics = _compute(module, config, {**data, **(keywords or {})}, progress)
+        wall_s = time.perf_counter() - began
         # The inputs as loaded (a file replaced since would be recorded as what was not used).
         path = write_artifact(run_dir, item.artifact, arrays, schema=module.SCHEMA, seed=config.run.seed,
                               config=config.section(*item.sections), metrics=metrics,
                               inputs={name: art.meta["npz_sha256"] for name, art in artifacts.items()
-                                      if art is not None})
+                                      if art is not None}, wall_s=wall_s)
     shown = {key: metrics[key] for key in item.summary if key in metrics} if item.summary else metrics
     say(f"wrote {path}: " + ", ".join(
         f"{key}={value:.4g}" if isinstance(value, float) else f"{key}={value}"

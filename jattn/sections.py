@@ -1,9 +1,11 @@
-"""Per-section config stamps for the Makefile: ``python -m jattn.sections CONFIG RUN_DIR``.
+"""Per-section config stamps for the Makefile: ``python -m jattn.sections CONFIG RUN_DIR [RUN]``.
 
 Writes ``RUN_DIR/.config/<section>.yaml`` for every top-level config section (the
 resolved values, after ``extends:``), rewriting a file only when its section changed.
 Make targets depend on the stamps of the sections their stage reads, so editing one
-section reruns only the stages downstream of it.
+section reruns only the stages downstream of it. With ``RUN`` (the run name make read from
+the config without PyYAML, ``jattn.run_name``), it first checks that the full loader agrees,
+so make never writes a run folder ``jattn --config CONFIG`` would not.
 """
 
 from __future__ import annotations
@@ -20,9 +22,12 @@ from jattn.config import Config, load_config
 from jattn.core.errors import InputError
 
 
-def stamp(config_path: Path, run_dir: Path) -> list[Path]:
+def stamp(config_path: Path, run_dir: Path, run_name: str | None = None) -> list[Path]:
     """Write the changed section stamps; return the paths written."""
     config = load_config(config_path)
+    if run_name is not None and run_name != config.run.name:
+        raise InputError(f"{config_path}: make read run.name as {run_name!r}, the config loader as "
+                         f"{config.run.name!r}; pass RUN={config.run.name} to make")
     folder = run_dir / ".config"
     written = []
     for field in dataclasses.fields(Config):
@@ -36,11 +41,11 @@ def stamp(config_path: Path, run_dir: Path) -> list[Path]:
 
 
 def main(argv: list[str]) -> int:
-    if len(argv) != 2:
-        print("usage: python -m jattn.sections CONFIG RUN_DIR", file=sys.stderr)
+    if len(argv) not in (2, 3):
+        print("usage: python -m jattn.sections CONFIG RUN_DIR [RUN]", file=sys.stderr)
         return 2
     try:
-        stamp(Path(argv[0]), Path(argv[1]))
+        stamp(Path(argv[0]), Path(argv[1]), argv[2] if len(argv) == 3 else None)
     except InputError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -91,6 +91,7 @@ def write_artifact(
     config: dict[str, Any],
     metrics: dict[str, Any],
     inputs: dict[str, str] | None = None,
+    wall_s: float | None = None,
 ) -> Path:
     """Write ``run_dir/name.npz`` and ``name.yaml`` atomically; returns the npz path.
 
@@ -103,6 +104,8 @@ def write_artifact(
         config: the resolved config section(s) the stage used.
         metrics: snake_case names with unit suffixes -> numbers.
         inputs: upstream artifact name -> the sha256 of its npz as it was loaded.
+        wall_s: how long the stage computed, in seconds of wall time (recorded as
+            ``compute_wall_s``, for docs/measurements.md; not part of the data).
     """
     run_dir.mkdir(parents=True, exist_ok=True)
     payload = npz_bytes(arrays)
@@ -119,6 +122,8 @@ def write_artifact(
         "npz_sha256": sha256_bytes(payload),
         "metrics": _plain(metrics),
     }
+    if wall_s is not None:
+        meta["compute_wall_s"] = round(float(wall_s), 1)
     prepare(run_dir, name)
     npz_path = run_dir / f"{name}.npz"
     had = npz_path.is_file()

@@ -22,10 +22,17 @@ ACCURACIES = (("same-subject", "evaluation.same_subject_accuracy", "same_subject
               ("closed loop, mixed network", "evaluation.closed_loop_success_rate_mixed_network", None))
 
 
+def folder(name: str, run_name: str) -> str:
+    """The folder under runs/ of a run's ``make seeds`` / ``make sensitivity`` sweep: the sweep's
+    name for the default run, ``<run>-<name>`` for another (the Makefile's SWEEP_PREFIX), so
+    sweeps of two configs do not share points."""
+    return name if run_name == "default" else f"{run_name}-{name}"
+
+
 def load(runs: Path, name: str, run_name: str) -> dict[str, Any] | None:
-    """``runs/<name>/sweep.yaml`` if it exists, is readable and was swept around ``run_name``'s
+    """``runs/<folder>/sweep.yaml`` if it exists, is readable and was swept around ``run_name``'s
     config; else None (the report then says how to measure it)."""
-    path = runs / name / "sweep.yaml"
+    path = runs / folder(name, run_name) / "sweep.yaml"
     try:
         summary = yaml.safe_load(path.read_text())
     except (OSError, yaml.YAMLError):

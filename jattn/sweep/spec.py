@@ -53,6 +53,7 @@ DEFAULT_STAGES = ("babble", "train-reach", "point", "collect-headpose", "train-r
 DEFAULT_METRICS = ("evaluation.same_subject_accuracy", "evaluation.cross_subject_accuracy",
                    "evaluation.mixed_accuracy", "evaluation.closed_loop_success_rate",
                    "evaluation.closed_loop_success_rate_mixed_network")
+DEFAULT_CONFIG = Path("configs/default.yaml")
 MAX_POINTS = 10_000  # a sweep's points (axis values x seeds), counted before any config is loaded
 _LABEL = re.compile(r"[A-Za-z0-9._-]+")
 _NAME = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9._-]*")  # a named axis, a sweep: a plain folder name
@@ -122,17 +123,22 @@ def parse_seeds(text: str) -> tuple[int, ...]:
     return tuple(dict.fromkeys(itertools.chain.from_iterable(range(low, high + 1) for low, high in ranges)))
 
 
-def load_sweep(path: Path | None, config: Path, seeds: tuple[int, ...] | None = None,
+def load_sweep(path: Path | None, config: Path | None, seeds: tuple[int, ...] | None = None,
                overrides: list[str] | None = None, name: str | None = None) -> Sweep:
     """The sweep of ``path`` (or, without one, the whole pipeline of ``config`` over ``seeds``),
-    with command-line ``seeds`` and ``overrides`` taking precedence; every point's config checked."""
+    with command-line ``seeds`` and ``overrides`` taking precedence; every point's config checked.
+
+    The base config is ``config`` when given (``--config``: ``make seeds CONFIG=...`` sweeps
+    that config), else the file's ``config:``, else ``configs/default.yaml``; a file's
+    ``config:`` is checked either way."""
     spec: dict[str, Any] = {}
-    base = config
+    base = config if config is not None else DEFAULT_CONFIG
     where = str(path) if path is not None else "the sweep"
     if path is not None:
         spec = _read(path)
         if "config" in spec:
-            base = _base(path, spec["config"])
+            named = _base(path, spec["config"])
+            base = config if config is not None else named
     design = spec.get("design", "grid")
     if design not in DESIGNS:
         raise InputError(f"{where}: design must be one of {', '.join(DESIGNS)}, not {design!r}")

@@ -196,7 +196,7 @@ def test_a_stage_marks_its_point_when_it_finishes_not_at_the_end_of_its_wave(tmp
 @pytest.mark.parametrize("path", sorted(Path(__file__).resolve().parents[2].glob("configs/sweeps/*.yaml")),
                          ids=lambda path: path.name)
 def test_every_shipped_sweep_file_loads_and_checks_every_point(path):
-    sweep = load_sweep(path, path)
+    sweep = load_sweep(path, None)
     assert sweep.points and all(point.config is not None for point in sweep.points)
 
 

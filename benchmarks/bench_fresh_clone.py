@@ -1,0 +1,75 @@
+"""How long the README's make targets take on a fresh clone: install included, nothing cached.
+
+    .venv/bin/python benchmarks/bench_fresh_clone.py [--targets all,test] [--keep DIR]
+
+Clones the committed HEAD into a new folder (``--keep DIR``, else a temporary one), runs
+``make <target>`` there for each target in turn (the first one creates the virtual
+environment, so its time includes the install) and writes
+``benchmarks/results/fresh_clone.yaml``: the commit, the machine, and each target's wall time
+and exit code. ``make measurements`` puts those times in docs/measurements.md and the README's
+table of targets. With ``--keep`` the clone's ``runs/`` stay, to make the measurements from.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULT = ROOT / "benchmarks" / "results" / "fresh_clone.yaml"
+
+
+def machine() -> dict:
+    """What the times were measured on."""
+    model = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                  if line.startswith("model name")), platform.processor()) if Path("/proc/cpuinfo").is_file() \
+        else platform.processor()
+    memory_kb = next((int(line.split()[1]) for line in Path("/proc/meminfo").read_text().splitlines()
+                      if line.startswith("MemTotal")), 0) if Path("/proc/meminfo").is_file() else 0
+    make = subprocess.run(["make", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    return {"os": f"{platform.system()} {platform.release()}", "cpu": model, "cores": os.cpu_count(),
+            "memory_gb": round(memory_kb / 2**20, 1), "python": platform.python_version(), "make": make}
+
+
+def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--targets", default="all,test", help="make targets, in order (default all,test)")
+    parser.add_argument("--keep", type=Path, help="clone into this (new) folder and keep it")
+    args = parser.parse_args(argv)
+    targets = [t for t in args.targets.split(",") if t]
+    if args.keep is not None and args.keep.exists():
+        print(f"error: --keep {args.keep}: already exists; name a new folder", file=sys.stderr)
+        return 2
+    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True,
+                            check=True).stdout.strip()
+    dirty = bool(subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                                capture_output=True, text=True).stdout.strip())
+    with tempfile.TemporaryDirectory() as scratch:
+        clone = args.keep or Path(scratch) / "clone"
+        subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True)
+        env = {key: value for key, value in os.environ.items() if key not in ("VIRTUAL_ENV", "MAKEFLAGS")}
+        times = {}
+        for target in targets:
+            began = time.perf_counter()
+            code = subprocess.run(["make", target], cwd=clone, env=env).returncode
+            wall_s = time.perf_counter() - began
+            times[target] = {"wall_s": round(wall_s, 1), "exit_code": code}
+            print(f"make {target}: exit {code}, {wall_s / 60:.1f} min", flush=True)
+    record = {"commit": commit, "dirty": dirty, "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+              "machine": machine(), "note": "in order, in one fresh clone: the first target's time includes "
+              "creating the virtual environment and installing jattn", "targets": times}
+    RESULT.write_text(yaml.safe_dump(record, sort_keys=False))
+    print(f"wrote {RESULT}")
+    return 0 if all(t["exit_code"] == 0 for t in times.values()) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
