@@ -30,7 +30,7 @@ CONFIG ?= configs/default.yaml
 # only (jattn/run_name.py); the stamp rule checks it against the full loader before any stage.
 # RUN=NAME on the command line names another folder.
 ifeq ($(origin RUN),undefined)
-RUN := $(shell $(PYTHON) -m jattn.run_name $(CONFIG))
+RUN := $(shell $(PYTHON) -B -m jattn.run_name $(CONFIG))
 ifeq ($(RUN),)
 $(error make could not read run.name from $(CONFIG) (the line above says why); pass RUN=NAME)
 endif
