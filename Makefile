@@ -18,7 +18,7 @@ endif
 # while -- no core idles, and the chain, the critical path, is not held back for long.
 NPROC := $(or $(shell nproc 2>/dev/null),2)
 SERIAL_GOALS := test lint bench bench-seeds bench-sweep seeds sensitivity tune-learners active video \
-  registry venv clean
+  registry venv clean measurements docs-check
 ifeq ($(filter -j% --jobs%,$(MAKEFLAGS)),)
 ifneq ($(filter-out $(SERIAL_GOALS),$(or $(MAKECMDGOALS),all)),)
 MAKEFLAGS += --jobs=$(NPROC) --output-sync=target
@@ -56,7 +56,8 @@ include stages.mk
 STAMPS := $(foreach name,$(SECTION_NAMES),$(RUNDIR)/.config/$(name).yaml)
 section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 
-.PHONY: all test figures fig8 tune-learners active video lint bench bench-seeds bench-sweep seeds sensitivity registry clean venv FORCE
+.PHONY: all test figures fig8 tune-learners active video lint bench bench-seeds bench-sweep seeds sensitivity registry clean venv \
+  measurements docs-check
 
 # Ends with report.md: evaluate writes it, and its rule in stages.mk draws it again once
 # compare-learners (Fig. 8) has added its section.
@@ -65,15 +66,23 @@ all: $(STAGE_TARGETS)
 # Fig. 8 measured: the three learners, each seed its own world and people.
 fig8: $(FIGURES_compare_learners) $(RUNDIR)/report.md
 
+# The run's report.md has a section for each of active and tune-learners, which are not in
+# `make all`: after either, it is drawn again if the run has one and it is older than the
+# artifact (so a second `make active` writes nothing).
+redraw_report_after = @if [ -f $(RUNDIR)/evaluation.npz ] && [ $(RUNDIR)/report.md -ot $(1) ]; then \
+  $(JATTN) draw evaluate $(COMMON); fi
+
 # Beyond the paper: Nico chooses which toy to point at, and when to stop (runs/<run>/active.*,
 # figures/active_curve.png). Not in `make all`. A file target (stages.mk): it reruns only when its
 # code, config sections or forward model changed.
 active: $(TARGET_active) $(FIGURES_active)
+	$(call redraw_report_after,$(TARGET_active))
 
 # The same search of every learner's unsourced parameters (tuning.seeds): its winners
 # (learners_tuning.yaml, best_*) go into learners.* of the config by hand. Not in `make all`; a
 # file target, like active.
 tune-learners: $(TARGET_tune_learners)
+	$(call redraw_report_after,$(TARGET_tune_learners))
 
 # Films of the run (runs/<run>/videos/*.mp4): one robot-led episode per caregiver style -- the
 # one Fig. 4 shows -- each followed by a closed-loop trial with the same caregiver. Not in
@@ -114,6 +123,17 @@ registry: $(INSTALLED)
 
 # Every figure of `make all` (figures/*.png), with the stages they are drawn from.
 figures: $(filter $(RUNDIR)/figures/%,$(STAGE_TARGETS))
+
+# docs/measurements.md and the README's two tables, from the default run's artifacts, the sweeps
+# around it and benchmarks/results/ (jattn/figures/measurements.py): after `make all`, the sweeps or
+# a benchmark. docs-check: the docs' links, citations and commands exist, and the page is not older
+# than the sources on this machine.
+measurements: $(INSTALLED)
+	$(BIN)/python -m jattn.figures.measurements
+
+docs-check: $(INSTALLED)
+	$(BIN)/python -m pytest -q -n 0 tests/test_docs.py
+	$(BIN)/python -m jattn.figures.measurements --check
 
 test: $(INSTALLED)
 	$(BIN)/python -m pytest -q

@@ -13,17 +13,24 @@ the clock starts, and a session's end resets without building. Prints steps/s fo
 - ``GazeFollowing-v0`` rendered (her head rendered in Nico's images and tracked), one env and
   a 2-env async vector env;
 - ``PointAndRead-v0`` statistical and rendered (a step is one point, its whole episode).
+
+and writes them to ``benchmarks/results/envs.yaml`` (docs/measurements.md reads it).
 """
 
 from __future__ import annotations
 
 import argparse
 import time
+from pathlib import Path
 
 import gymnasium
 import numpy as np
+import yaml
 
 import jattn.envs  # noqa: F401  (registers the environments)
+from jattn.artifacts import library_versions
+
+RESULT = Path(__file__).resolve().parent / "results" / "envs.yaml"
 
 
 def steps_per_s(env, steps: int, seed: int = 0) -> float:
@@ -77,6 +84,12 @@ def main() -> None:
         points.close()
     for name, rate in rows:
         print(f"{name:<50} {rate:>10.1f} steps/s", flush=True)
+    RESULT.write_text(yaml.safe_dump({
+        "config": args.config, "steps": args.steps, "rendered_steps": args.rendered_steps,
+        "points": args.points,
+        "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "versions": library_versions(),
+        "steps_per_s": {name: round(rate, 1) for name, rate in rows}}, sort_keys=False))
+    print(f"wrote {RESULT}")
 
 
 if __name__ == "__main__":

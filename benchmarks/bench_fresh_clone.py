@@ -5,9 +5,10 @@
 Clones the committed HEAD into a new folder (``--keep DIR``, else a temporary one), runs
 ``make <target>`` there for each target in turn (the first one creates the virtual
 environment, so its time includes the install) and writes
-``benchmarks/results/fresh_clone.yaml``: the commit, the machine, and each target's wall time
-and exit code. ``make measurements`` puts those times in docs/measurements.md and the README's
-table of targets. With ``--keep`` the clone's ``runs/`` stay, to make the measurements from.
+``benchmarks/results/fresh_clone.yaml``: the machine, and each target's wall time, exit code and
+commit (targets timed by an earlier run stay). ``make measurements`` puts those times in
+docs/measurements.md and the README's table of targets. With ``--keep`` the clone's ``runs/``
+stay, to make the measurements from.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import resource
 import subprocess
 import sys
 import tempfile
@@ -29,14 +31,44 @@ RESULT = ROOT / "benchmarks" / "results" / "fresh_clone.yaml"
 
 def machine() -> dict:
     """What the times were measured on."""
-    model = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
-                  if line.startswith("model name")), platform.processor()) if Path("/proc/cpuinfo").is_file() \
+    model = (
+        next(
+            (
+                line.split(":", 1)[1].strip()
+                for line in Path("/proc/cpuinfo").read_text().splitlines()
+                if line.startswith("model name")
+            ),
+            platform.processor(),
+        )
+        if Path("/proc/cpuinfo").is_file()
         else platform.processor()
-    memory_kb = next((int(line.split()[1]) for line in Path("/proc/meminfo").read_text().splitlines()
-                      if line.startswith("MemTotal")), 0) if Path("/proc/meminfo").is_file() else 0
+    )
+    memory_kb = (
+        next(
+            (
+                int(line.split()[1])
+                for line in Path("/proc/meminfo").read_text().splitlines()
+                if line.startswith("MemTotal")
+            ),
+            0,
+        )
+        if Path("/proc/meminfo").is_file()
+        else 0
+    )
     make = subprocess.run(["make", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
-    return {"os": f"{platform.system()} {platform.release()}", "cpu": model, "cores": os.cpu_count(),
-            "memory_gb": round(memory_kb / 2**20, 1), "python": platform.python_version(), "make": make}
+    return {
+        "os": f"{platform.system()} {platform.release()}",
+        "cpu": model,
+        "cores": os.cpu_count(),
+        "memory_gb": round(memory_kb / 2**20, 1),
+        "python": platform.python_version(),
+        "make": make,
+    }
+
+
+def _size_mb(folder: Path) -> int:
+    files = (p for p in folder.rglob("*") if p.is_file() and not p.is_symlink())
+    return round(sum(p.stat().st_size for p in files) / 2**20)
 
 
 def main(argv: list[str]) -> int:
@@ -48,10 +80,16 @@ def main(argv: list[str]) -> int:
     if args.keep is not None and args.keep.exists():
         print(f"error: --keep {args.keep}: already exists; name a new folder", file=sys.stderr)
         return 2
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True,
-                            check=True).stdout.strip()
-    dirty = bool(subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
-                                capture_output=True, text=True).stdout.strip())
+    commit = subprocess.run(
+        ["git", "-C", str(ROOT), "rev-parse", "HEAD"], capture_output=True, text=True, check=True
+    ).stdout.strip()
+    dirty = bool(
+        subprocess.run(
+            ["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+        ).stdout.strip()
+    )
     with tempfile.TemporaryDirectory() as scratch:
         clone = args.keep or Path(scratch) / "clone"
         subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True)
@@ -61,11 +99,31 @@ def main(argv: list[str]) -> int:
             began = time.perf_counter()
             code = subprocess.run(["make", target], cwd=clone, env=env).returncode
             wall_s = time.perf_counter() - began
-            times[target] = {"wall_s": round(wall_s, 1), "exit_code": code}
+            # The largest process make has run so far (ru_maxrss of the waited-for descendants, kB).
+            peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+            times[target] = {
+                "wall_s": round(wall_s, 1),
+                "exit_code": code,
+                "installs": not times,
+                "largest_process_mb": round(peak_mb),
+                "venv_mb": _size_mb(clone / ".venv"),
+                "commit": commit,
+                "dirty": dirty,
+                "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+            }
             print(f"make {target}: exit {code}, {wall_s / 60:.1f} min", flush=True)
-    record = {"commit": commit, "dirty": dirty, "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-              "machine": machine(), "note": "in order, in one fresh clone: the first target's time includes "
-              "creating the virtual environment and installing jattn", "targets": times}
+    # Targets measured before (another run of this script) stay, each with its own commit.
+    try:
+        previous = (yaml.safe_load(RESULT.read_text()) or {}).get("targets") or {}
+    except (OSError, yaml.YAMLError):
+        previous = {}
+    record = {
+        "machine": machine(),
+        "note": "each target in a fresh clone, in the order given to one run of "
+        "this script; `installs` marks the first, whose time includes creating the virtual "
+        "environment and installing jattn",
+        "targets": {**previous, **times},
+    }
     RESULT.write_text(yaml.safe_dump(record, sort_keys=False))
     print(f"wrote {RESULT}")
     return 0 if all(t["exit_code"] == 0 for t in times.values()) else 1

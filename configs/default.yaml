@@ -68,9 +68,9 @@ babble:
   # (the other joints as below). Infants reach for what they see, also for what is out of
   # reach -- the premise of imperative pointing (paper III-A) -- so a stretched arm is a
   # regular part of their motor experience; joint-uniform draws alone give it 15/110 = 14% of
-  # the poses, and pointing, which ends there, then rests on extrapolation (issue 9). 0.25 was
+  # the poses, and pointing, which ends there, then rests on extrapolation. 0.25 was
   # chosen from {0, 0.25, 0.4} by benchmarks/bench_pointing_seeds.py on seeds 100-109, which
-  # are not the seeds reported in the README.
+  # are not the seeds docs/measurements.md reports.
   extended_share: 0.25
   extended_elbow_deg: 15.0
   gaze:
@@ -85,7 +85,7 @@ babble:
   # first look alone 43% of collision-free poses show the hand (31% of those across the body,
   # abduction < -20 deg); with these, 72% (86%) -- measured over 250 poses. A pose that no
   # look finds is redrawn, so without the search babbling would leave out whole regions of
-  # the arm's range that pointing needs (issue 9).
+  # the arm's range that pointing needs.
   search_gazes:
     - {neck_yaw_deg: 0.0, neck_pitch_deg: 25.0, eye_pitch_deg: 10.0}
     - {neck_yaw_deg: 25.0, neck_pitch_deg: 20.0, eye_pitch_deg: 10.0}
@@ -110,7 +110,7 @@ forward_model:
   # mlp. The MLP is left out by default: against the one-width net it won CV on 1-4 seeds in
   # 10 and each time extrapolated wildly where pointing ends (the edge of the babbled range:
   # 100-400 mm off, pointing 50-70 deg wrong) where an RBF net falls back toward the mean
-  # away from its data; against rbf_ard it won on none of 10 (measured, issue 9).
+  # away from its data; against rbf_ard it won on none of 10 (measured on seeds 100-109).
   families: [rbf, rbf_ard]
   folds: 5
   # Pointing support: the chosen model refitted without the straightest-elbow edge_share of the

@@ -19,8 +19,10 @@ from pathlib import Path
 DEFAULT_RUN = "default"  # RunConfig.name's default, for a config chain that names no run
 _PLAIN = r"[A-Za-z0-9_-][A-Za-z0-9._-]*"
 RUN_NAME = re.compile(rf"{_PLAIN}(/{_PLAIN})?")
-RUN_NAME_RULE = ("a run is one plain folder name under runs/ (letters, digits, '-', '_' and '.', "
-                 "not starting with '.'), or a sweep's point: SWEEP/POINT")
+RUN_NAME_RULE = (
+    "a run is one plain folder name under runs/ (letters, digits, '-', '_' and '.', "
+    "not starting with '.'), or a sweep's point: SWEEP/POINT"
+)
 _TOP_KEY = re.compile(r"([A-Za-z_][\w-]*)\s*:(?:\s+(.*))?$")
 _NESTED_KEY = re.compile(r"(\s+)([A-Za-z_][\w-]*)\s*:(?:\s+(.*))?$")
 
@@ -56,7 +58,7 @@ def _scan(text: str, path: Path) -> tuple[str | None, str | None]:
         if not line.strip():
             continue
         where = f"{path}:{number}"
-        if line.startswith(("---", "...", "%")) or "\t" in raw[:len(raw) - len(raw.lstrip())]:
+        if line.startswith(("---", "...", "%")) or "\t" in raw[: len(raw) - len(raw.lstrip())]:
             raise Unreadable(f"{where}: a document marker, directive or tab indent")
         if not line[0].isspace():
             in_run = False

@@ -75,7 +75,7 @@ def over_seeds(summary: dict[str, Any] | None, metric: str, unit: str = "%") -> 
 def seeds_note(summary: dict[str, Any] | None) -> str:
     if summary is None:
         return ("*Over seeds*: not measured in this checkout; `make seeds` runs the whole pipeline over "
-                "five more seeds (about 25 min on 2 cores) and fills the column.")
+                "five more seeds and fills the column.")
     seeds = summary["sweep"]["seeds"]
     return (f"*Over seeds*: the whole pipeline again for seeds {', '.join(map(str, seeds))} (a different "
             f"afternoon: babbling, pointing and every caregiver response drawn anew, the same five "

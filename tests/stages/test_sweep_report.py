@@ -46,12 +46,16 @@ def test_the_inverse_reading_interpolates_where_the_mean_meets_the_paper():
 
 
 def test_a_sweep_enters_only_the_report_of_the_run_it_was_swept_around(tmp_path):
-    (tmp_path / "caregiver").mkdir()
-    (tmp_path / "caregiver" / "sweep.yaml").write_text(yaml.safe_dump(_sensitivity()))
+    # `make sensitivity CONFIG=configs/ci.yaml` sweeps into runs/ci-caregiver (the Makefile's SWEEP_PREFIX).
+    (tmp_path / "ci-caregiver").mkdir()
+    (tmp_path / "ci-caregiver" / "sweep.yaml").write_text(yaml.safe_dump(_sensitivity()))
     assert sweep_report.load(tmp_path, "caregiver", "ci")["sweep"]["base_run"] == "ci"
     assert sweep_report.load(tmp_path, "caregiver", "default") is None
     assert sweep_report.load(tmp_path, "seeds", "ci") is None  # not run
-    (tmp_path / "caregiver" / "sweep.yaml").write_text("[unclosed")
+    (tmp_path / "caregiver").mkdir()  # the default run's folder, swept around another config: not read
+    (tmp_path / "caregiver" / "sweep.yaml").write_text(yaml.safe_dump(_sensitivity()))
+    assert sweep_report.load(tmp_path, "caregiver", "default") is None
+    (tmp_path / "ci-caregiver" / "sweep.yaml").write_text("[unclosed")
     assert sweep_report.load(tmp_path, "caregiver", "ci") is None
 
 

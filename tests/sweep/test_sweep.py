@@ -549,3 +549,18 @@ def test_a_tls_scheduler_without_certificates_is_one_line(tmp_path, monkeypatch,
     assert len(err) == 1 and err[0].startswith("error: --scheduler 'tls://127.0.0.1:9': a tls:// scheduler "
                                                "needs Dask's TLS settings distributed.comm.tls.ca-file")
     assert not (tmp_path / "runs").exists()
+
+
+def test_an_explicit_config_replaces_the_files_and_names_the_sweeps_folder(tmp_path):
+    """`make seeds CONFIG=...` sweeps that config (`--config` wins over the file's `config:`), into
+    runs/<run>-seeds for a run other than default, where its report looks."""
+    from jattn.figures.sweep_report import folder
+
+    path = _write(tmp_path, f"config: {CI_CONFIG}\nseeds: [0]\nstages: [babble]\n")
+    assert load_sweep(path, None).base == CI_CONFIG.resolve()
+    default = CI_CONFIG.parent / "default.yaml"
+    assert load_sweep(path, default).base == default
+    assert load_sweep(path, default).points[0].config.run.name == "x/seed-0"
+    assert (folder("seeds", "default"), folder("seeds", "ci")) == ("seeds", "ci-seeds")
+    with pytest.raises(InputError, match="no such config file"):  # the file's config: is checked either way
+        load_sweep(_write(tmp_path, "config: nope.yaml\n", "y.yaml"), default)
