@@ -23,3 +23,12 @@ targets:
     commit: 37a23e83bcd8dfb738215859ad8bbff81e50dafe
     dirty: false
     created_utc: '2026-12-18T04:02:01Z'
+  test:
+    wall_s: 408.3
+    exit_code: 0
+    installs: true
+    largest_process_mb: 535
+    venv_mb: 932
+    commit: a96198f75a3a8eca977549d53ed0e3413053aa4f
+    dirty: false
+    created_utc: '2026-12-18T04:57:39Z'
