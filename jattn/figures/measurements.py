@@ -78,7 +78,7 @@ TARGETS = (
         False,
         ("sweep", "caregiver"),
     ),
-    ("measurements", "this page and the README's tables, from the artifacts", False, None),
+    ("measurements", "docs/measurements.md and the README's tables, from the artifacts", False, None),
     (
         "docs-check",
         "fails when docs/measurements.md is older than its sources, or a doc names a missing command",
