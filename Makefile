@@ -124,7 +124,7 @@ registry: $(INSTALLED)
 # Every figure of `make all` (figures/*.png), with the stages they are drawn from.
 figures: $(filter $(RUNDIR)/figures/%,$(STAGE_TARGETS))
 
-# docs/measurements.md and the README's two tables, from the default run's artifacts, the sweeps
+# docs/measurements.md and the README's generated blocks, from the default run's artifacts, the sweeps
 # around it and benchmarks/results/ (jattn/figures/measurements.py): after `make all`, the sweeps or
 # a benchmark. docs-check: the docs' links, citations and commands exist, and the page is not older
 # than the sources on this machine.
@@ -155,8 +155,9 @@ bench-seeds: $(INSTALLED)
 
 # The whole pipeline over five seeds (configs/sweeps/seeds.yaml) -> runs/seeds/sweep.{csv,yaml};
 # a rerun does only what is missing. JOBS points at once. Both sweeps are read by the run's
-# report.md, redrawn after them when that run exists. CONFIG's sweeps: runs/seeds and runs/caregiver for the default run, runs/<run>-seeds and
-# runs/<run>-caregiver for another (where its report looks: jattn/figures/sweep_report.py).
+# report.md, redrawn after them when that run exists. CONFIG's sweeps go to runs/seeds and
+# runs/caregiver for the default run, to runs/<run>-seeds and runs/<run>-caregiver for another
+# (where its report looks: jattn/figures/sweep_report.py).
 JOBS ?= 2
 SWEEP_PREFIX := $(if $(filter default,$(RUN)),,$(RUN)-)
 REDRAW_REPORT := if [ -f $(RUNDIR)/evaluation.npz ]; then $(JATTN) draw evaluate $(COMMON); fi
