@@ -18,6 +18,7 @@ def _world(root, accuracy=0.807):
         yaml.safe_dump(
             {
                 "git": {"commit": "abc1234def", "dirty": False},
+                "seed": 7,
                 "created_utc": "2026-12-18T00:00:00Z",
                 "versions": {"numpy": "2.0"},
                 "compute_wall_s": 342.0,
@@ -66,6 +67,7 @@ def test_the_page_and_the_readme_tables_carry_the_recorded_numbers(tmp_path):
     assert "| `evaluation` | 6 min |" in page  # compute_wall_s 342
     assert "### Recognition" in page and "## Figures" not in page  # the report, demoted, without figures
     assert "`abc1234`" in page and "numpy 2.0" in page and "2 cores (a CPU)" in page
+    assert "this run (seed 7) [95%] | over seeds:" in page and "this run (seed 7)" in readme
     assert measurements.check(tmp_path) == []
 
 

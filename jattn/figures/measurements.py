@@ -23,6 +23,8 @@ from typing import Any
 
 import yaml
 
+from jattn.figures.report import load_paper
+
 ROOT = Path(__file__).resolve().parents[2]
 PAGE = Path("docs/measurements.md")
 README = Path("README.md")
@@ -168,6 +170,15 @@ def _pair(s: _Sources, artifact: str, keys: tuple[str, ...], digits: int = 2, un
     return " / ".join(_num(s.metric(artifact, key), digits) for key in keys) + unit
 
 
+def _run_seed(s: _Sources) -> str:
+    return str((s.headers.get("evaluation") or {}).get("seed", "?"))
+
+
+def _sweep_seeds(s: _Sources) -> str:
+    seeds = ((s.sweeps.get("seeds") or {}).get("sweep") or {}).get("seeds")
+    return f"seeds {min(seeds)}-{max(seeds)}" if seeds else "over seeds"
+
+
 def _minutes(seconds: float | None) -> str:
     if seconds is None:
         return "not measured"
@@ -179,7 +190,7 @@ def _minutes(seconds: float | None) -> str:
 
 def results_block(s: _Sources) -> str:
     """The README's short table: the paper's numbers beside the default run's and the spread."""
-    paper = _paper()
+    paper = load_paper()
     rows = [
         (
             "same-subject recognition (80/20)",
@@ -218,7 +229,10 @@ def results_block(s: _Sources) -> str:
             _over_seeds(s, "pointing.pointing_error_deg_median", "°"),
         ),
     ]
-    lines = ["| | paper | this run (seed 7) [95%] | seeds 0-4: mean [95%], range |", "|---|---|---|---|"]
+    lines = [
+        f"| | paper | this run (seed {_run_seed(s)}) [95%] | {_sweep_seeds(s)}: mean [95%], range |",
+        "|---|---|---|---|",
+    ]
     lines += [f"| {' | '.join(row)} |" for row in rows]
     return "\n".join(lines) + "\n"
 
@@ -268,12 +282,6 @@ def _time(s: _Sources, timing: tuple[str, str] | None) -> str:
     return "not measured" if wall_s is None else f"{_minutes(wall_s)} (the sweep)"
 
 
-def _paper() -> dict:
-    from jattn.figures.report import load_paper
-
-    return load_paper()
-
-
 # --- the page ---------------------------------------------------------------------------------
 
 
@@ -297,7 +305,7 @@ def _intro(s: _Sources) -> str:
     git = header.get("git") or {}
     versions = header.get("versions") or {}
     made = (
-        f"The default run (`runs/default/`, `configs/default.yaml`, seed 7) was made at code "
+        f"The default run (`runs/default/`, `configs/default.yaml`, seed {_run_seed(s)}) was made at code "
         f"`{str(git.get('commit', 'unknown'))[:7]}`{' with uncommitted changes' if git.get('dirty') else ''}, "
         f"{header.get('created_utc', 'at an unrecorded time')}"
         + (
@@ -343,12 +351,22 @@ def _time_section(s: _Sources) -> str:
         "",
         targets_block(s),
     ]
-    sizes = [(name, entry) for name, entry in ((s.clone or {}).get("targets") or {}).items()
-             if entry.get("venv_mb") is not None]
+    sizes = [
+        (name, entry)
+        for name, entry in ((s.clone or {}).get("targets") or {}).items()
+        if entry.get("venv_mb") is not None
+    ]
     if sizes:
-        lines += ["", "Memory and disk on the same clone: " + "; ".join(
-            f"`make {name}`: its largest process {entry['largest_process_mb']} MB, the virtual "
-            f"environment {entry['venv_mb']} MB" for name, entry in sizes) + "."]
+        lines += [
+            "",
+            "Memory and disk on the same clone: "
+            + "; ".join(
+                f"`make {name}`: its largest process {entry['largest_process_mb']} MB, the virtual "
+                f"environment {entry['venv_mb']} MB"
+                for name, entry in sizes
+            )
+            + ".",
+        ]
     return "\n".join(lines)
 
 
@@ -379,7 +397,7 @@ def _arm_section(s: _Sources) -> str:
         ),
         (
             "analytic Jacobian against finite differences (relative)",
-            _num(m("reach_model", "jacobian_rel_error"), 1)
+            "n/a"
             if m("reach_model", "jacobian_rel_error") is None
             else f"{m('reach_model', 'jacobian_rel_error'):.1e}",
         ),
@@ -531,10 +549,15 @@ def _envs_section(s: _Sources) -> str:
     record = _read(s.root, BENCHMARKS / "envs.yaml") if BENCHMARKS / "envs.yaml" in s.paths else None
     if not record:
         return "## The Gymnasium environments' speed\n\nNot measured: `benchmarks/bench_envs.py`."
-    lines = ["## The Gymnasium environments' speed", "",
-             f"Random actions on `{record.get('config')}`, the clock started after the world is built "
-             "(`benchmarks/bench_envs.py`, `benchmarks/results/envs.yaml`, docs/envs.md):", "",
-             "| environment | steps/s |", "|---|---|"]
+    lines = [
+        "## The Gymnasium environments' speed",
+        "",
+        f"Random actions on `{record.get('config')}`, the clock started after the world is built "
+        "(`benchmarks/bench_envs.py`, `benchmarks/results/envs.yaml`, docs/envs.md):",
+        "",
+        "| environment | steps/s |",
+        "|---|---|",
+    ]
     lines += [f"| {name} | {rate:,.1f} |" for name, rate in (record.get("steps_per_s") or {}).items()]
     return "\n".join(lines)
 
