@@ -337,7 +337,7 @@ def _time_section(s: _Sources) -> str:
         "## Time",
         "",
         "Each stage's compute (wall time, from its inputs loaded to its artifact written; "
-        "`compute_wall_s` in its header), inside `make all` with make running two rules at once:",
+        "`compute_wall_s` in its header), as it ran: the stages of `make all` two at a time, the others alone:",
         "",
         "| stage artifact | compute |",
         "|---|---|",
