@@ -27,10 +27,10 @@ endif
 CONFIG ?= configs/default.yaml
 # The run folder is the config's run.name, as for `jattn --config CONFIG`. It is read before the
 # virtual environment exists (make -n on a fresh clone), by a reader of the standard library
-# only (jattn/run_name.py); the stamp rule checks it against the full loader before any stage.
-# RUN=NAME on the command line names another folder.
+# only (jattn/make/run_name.py); the stamp rule checks it against the full loader before any
+# stage. RUN=NAME on the command line names another folder.
 ifeq ($(origin RUN),undefined)
-RUN := $(shell $(PYTHON) -B -m jattn.run_name $(CONFIG))
+RUN := $(shell $(PYTHON) -B -m jattn.make.run_name $(CONFIG))
 ifeq ($(RUN),)
 $(error make could not read run.name from $(CONFIG) (the line above says why); pass RUN=NAME)
 endif
@@ -40,10 +40,14 @@ VENV := .venv
 BIN := $(VENV)/bin
 INSTALLED := $(VENV)/.installed
 JATTN := $(BIN)/jattn
-RUNDIR := runs/$(RUN)
+# The runs folder: this checkout's runs/, or $JATTN_RUNS as jattn reads it (docs/layout.md); the
+# commands make runs are told the same folder.
+RUNS := $(or $(JATTN_RUNS),runs)
+export JATTN_RUNS := $(abspath $(RUNS))
+RUNDIR := $(RUNS)/$(RUN)
 COMMON := --config $(CONFIG) --run $(RUN)
 # Code enters per rule: each rule of stages.mk depends on the jattn/**/*.py files its command can
-# run (found from their imports by jattn/imports.py: the CLI, the stage's module and what it
+# run (found from their imports by jattn/make/sources.py: the CLI, the stage's module and what it
 # imports, or the figure code of a redraw rule) and the data/ files those read, so an edit reruns
 # only what it could have changed: a plot's colour redraws that figure, a learner reruns Fig. 8.
 # Config enters per section: $(RUNDIR)/.config/<section>.yaml is rewritten only when that
@@ -115,25 +119,25 @@ $(INSTALLED): pyproject.toml $(CONSTRAINTS)
 # that reads any section, as it cannot know which section changed without writing the stamps.
 CONFIG_FILES := $(sort $(CONFIG) $(wildcard $(dir $(CONFIG))*.yaml))
 $(STAMPS) &: $(CONFIG_FILES) $(INSTALLED)
-	@$(BIN)/python -m jattn.sections $(CONFIG) $(RUNDIR) $(RUN_CHECK)
+	@$(BIN)/python -m jattn.make.stamps $(CONFIG) $(RUNDIR) $(RUN_CHECK)
 
 # After a change to the registry: `make registry` rewrites stages.mk (a test checks it is current).
 registry: $(INSTALLED)
-	$(BIN)/python -m jattn.registry makefile > stages.mk
+	$(BIN)/python -m jattn.make.rules > stages.mk
 
 # Every figure of `make all` (figures/*.png), with the stages they are drawn from.
 figures: $(filter $(RUNDIR)/figures/%,$(STAGE_TARGETS))
 
 # docs/measurements.md and the README's generated blocks, from the default run's artifacts, the sweeps
-# around it and benchmarks/results/ (jattn/figures/measurements.py): after `make all`, the sweeps or
+# around it and benchmarks/results/ (jattn/docs/measurements.py): after `make all`, the sweeps or
 # a benchmark. docs-check: the docs' links, citations and commands exist, and the page is not older
 # than the sources on this machine.
 measurements: $(INSTALLED)
-	$(BIN)/python -m jattn.figures.measurements
+	$(BIN)/python -m jattn.docs.measurements
 
 docs-check: $(INSTALLED)
 	$(BIN)/python -m pytest -q -n 0 tests/test_docs.py
-	$(BIN)/python -m jattn.figures.measurements --check
+	$(BIN)/python -m jattn.docs.measurements --check
 
 test: $(INSTALLED)
 	$(BIN)/python -m pytest -q
@@ -176,4 +180,4 @@ bench-sweep: $(INSTALLED)
 	$(BIN)/python benchmarks/bench_sweep.py
 
 clean:
-	rm -rf runs/$(RUN)
+	rm -rf $(RUNDIR)

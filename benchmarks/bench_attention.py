@@ -15,15 +15,14 @@ import argparse
 import time
 from pathlib import Path
 
-from jattn.artifacts import load_artifact
 from jattn.artifacts.headpose import Samples, mixed_training_rows
+from jattn.artifacts.kinds import HEADPOSE, RBFN, REACH_MODEL
 from jattn.config import load_config
 from jattn.core.seeding import generator
 from jattn.evaluation import closed_loop
 from jattn.evaluation.protocols import same_subject_split
 from jattn.learning.attention import networks_from_arrays, train_on
 from jattn.learning.rbfn import RBFNetworkRegressor
-from jattn.stages import collect_headpose, train_rbfn, train_reach
 
 
 def _best_of(repeats: int, work) -> float:
@@ -43,7 +42,7 @@ def main() -> None:
     args = parser.parse_args()
     config = load_config(args.config)
     run_dir = Path("runs") / args.run
-    headpose = load_artifact(run_dir, "headpose", collect_headpose.SCHEMA).arrays
+    headpose = HEADPOSE.load(run_dir).arrays
     samples = Samples.from_arrays(headpose)
     rng = generator(0, "bench-attention")
     train, _ = same_subject_split(samples, 0, config.evaluate.same_subject_train,
@@ -55,8 +54,8 @@ def main() -> None:
     select_mixed = _best_of(3, lambda: train_on(samples, mixed, config.rbfn, rng))
     network = RBFNetworkRegressor(spread=0.1, goal=0.0).fit(X, y)
     predict = _best_of(20, lambda: network.predict(samples.head_pose[:1]))
-    networks = networks_from_arrays(load_artifact(run_dir, "rbfn", train_rbfn.SCHEMA).arrays)
-    model = load_artifact(run_dir, "reach_model", train_reach.SCHEMA).arrays
+    networks = networks_from_arrays(RBFN.load(run_dir).arrays)
+    model = REACH_MODEL.load(run_dir).arrays
     began = time.perf_counter()
     trials = closed_loop.run(config, headpose, networks, model, args.trials, rng)
     loop_s = (time.perf_counter() - began) / len(trials)

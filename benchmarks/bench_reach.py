@@ -16,12 +16,11 @@ from pathlib import Path
 
 import numpy as np
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import REACH_MODEL
 from jattn.config import load_config
 from jattn.core.seeding import generator
 from jattn.evaluation.arm_poses import random_poses
 from jattn.robot.robot import Arm, Robot
-from jattn.stages import train_reach
 from jattn.world.scene import Scene
 
 
@@ -32,7 +31,7 @@ def main() -> None:
     parser.add_argument("--targets", type=int, default=20)
     args = parser.parse_args()
     config = load_config(args.config)
-    artifact = load_artifact(Path("runs") / args.run, "reach_model", train_reach.SCHEMA)
+    artifact = REACH_MODEL.load(Path("runs") / args.run)
     arm = Arm.from_arrays(artifact.arrays)
     rng = generator(0, "bench-reach")
     times = {"model-only reach": [], "visual-feedback reach": [], "jacobian": [], "pybullet ik": []}

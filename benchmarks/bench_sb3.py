@@ -10,19 +10,19 @@ race, mixed setting (the caregivers in turn, one session of ``learners.rl_sessio
 each): SB3's DQN (``MultiInputPolicy`` on the Dict observation) or PPO trains for ``--steps`` env
 steps (default: the race's last mixed reinforcement checkpoint). At each of the race's checkpoints
 ``learners.reinforcement_checkpoints`` up to ``--steps`` (and at ``--steps``) it is scored on the
-race's test as ``learner_race`` scores the project's learner: for each test pose, the toy action of
-highest value (DQN: Q; PPO: the policy's logit) in the observation "looking at her with this head
-pose"; a lost pose counts wrong. Prints, per checkpoint: env steps, her gaze events begun (the
-race's unit of experience), SB3's accuracy, the project's reinforcement learner's accuracy on the
-same world and steps (``learner_race.reinforcement_curve``), and chance (1/K); writes them with
-the library versions to benchmarks/results/sb3[_ppo]_<config stem>_seed<seed>[_steps<N>].yaml
-(_steps<N> when --steps is not the default).
+race's test as the race's engine (``jattn.race.engine``) scores the project's learner: for each
+test pose, the toy action of highest value (DQN: Q; PPO: the policy's logit) in the observation
+"looking at her with this head pose"; a lost pose counts wrong. Prints, per checkpoint: env steps,
+her gaze events begun (the race's unit of experience), SB3's accuracy, the project's reinforcement
+learner's accuracy on the same course and steps (``race.engine.race``), and chance (1/K); writes
+them with the library versions to
+benchmarks/results/sb3[_ppo]_<config stem>_seed<seed>[_steps<N>].yaml (_steps<N> when --steps is
+not the default).
 """
 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import time
 from pathlib import Path
 
@@ -35,7 +35,9 @@ from stable_baselines3 import DQN, PPO
 from stable_baselines3.common.callbacks import BaseCallback
 
 import jattn.envs  # noqa: F401  (registers the environments)
-from jattn.evaluation import learner_race
+from jattn.race import registry
+from jattn.race.course import Course
+from jattn.race.engine import race as run_race
 
 RESULTS = Path(__file__).parent / "results"
 
@@ -74,7 +76,7 @@ def ppo_settings(steps: int, discount: float) -> dict:
     }
 
 
-def test_observations(world: learner_race.World, toys: int) -> tuple[dict, np.ndarray]:
+def test_observations(world: Course, toys: int) -> tuple[dict, np.ndarray]:
     """The batch "Nico looks at her with this head pose" for each test pose, and which are lost."""
     poses = world.test_poses
     lost = ~np.all(np.isfinite(poses), axis=1)
@@ -97,9 +99,9 @@ def name_toys(model, observations: dict, lost: np.ndarray) -> np.ndarray:
 
 class Checkpoints(BaseCallback):
     """Scores the agent at each checkpoint and counts her gaze events (the sessions' ``events`` at
-    their ends, plus the current session's), as ``reinforcement_curve`` counts them."""
+    their ends, plus the current session's), as the race counts them."""
 
-    def __init__(self, steps: list[int], world: learner_race.World, toys: int, seed: int):
+    def __init__(self, steps: list[int], world: Course, toys: int, seed: int):
         super().__init__()
         self.steps, self.world, self.seed = steps, world, seed
         self.observations, self.lost = test_observations(world, toys)
@@ -134,16 +136,16 @@ def main() -> None:
     env = gymnasium.make("jattn/GazeFollowing-v0", config=args.config)  # setting="mixed"
     env.reset(seed=args.seed)
     raw = env.unwrapped
-    config, world, toys = raw.config, raw.world, raw.toys
+    config, world, toys = raw.config, raw.course, raw.toys
     race = list(config.learners.reinforcement_checkpoints)
     steps = args.steps or race[-1]
     checkpoints = sorted({step for step in race if step <= steps} | {steps})
 
     # The project's learner on the same world, sessions and checkpoints.
-    parameters = learner_race.parameters(config).reinforcement
-    at_ours = dataclasses.replace(config, learners=dataclasses.replace(
-        config.learners, reinforcement_checkpoints=tuple(checkpoints)))
-    project, project_events = learner_race.reinforcement_curve(at_ours, world, parameters, "mixed")
+    item = registry.entry("reinforcement")
+    parameters = registry.chosen(config)[item.name]
+    curve = run_race(item, config, world, parameters, "mixed", steps=tuple(checkpoints))
+    project, project_events = curve.accuracy, curve.events
 
     # seed=: SB3 seeds the vec env, whose first reset is reset(seed=args.seed): the same world,
     # from its first session (checked in the callback).

@@ -27,9 +27,8 @@ app = typer.Typer(
     help="Learning joint attention by pointing (Doniec, Sun & Scassellati 2006) in PyBullet.",
 )
 
-DEFAULT_CONFIG = Path("configs/default.yaml")
-RUNS = Path("runs")
-ConfigOpt = Annotated[Path, typer.Option("--config", help="Config file.")]
+ConfigOpt = Annotated[Path | None, typer.Option("--config", help="Config file [default: the project's "
+                                                 "configs/default.yaml].")]
 RunOpt = Annotated[str | None, typer.Option("--run", help="Run folder under runs/ "
                                                 "[default: run.name from the config].")]
 SetOpt = Annotated[list[str] | None, typer.Option(
@@ -39,20 +38,22 @@ SeedOpt = Annotated[int | None, typer.Option("--seed", min=0, help="Seed [defaul
 # before a command runs; the option is declared per command for --help and parsing.
 VerboseOpt = Annotated[bool, typer.Option("--verbose", help="Tracebacks on errors.")]
 QuietOpt = Annotated[bool, typer.Option("--quiet", help="No progress or summary output.")]
-COMMON = {"config": (ConfigOpt, DEFAULT_CONFIG), "run": (RunOpt, None), "set_": (SetOpt, None),
+COMMON = {"config": (ConfigOpt, None), "run": (RunOpt, None), "set_": (SetOpt, None),
           "seed": (SeedOpt, None), "verbose": (VerboseOpt, False), "quiet": (QuietOpt, False)}
 
 
 def _load_config(options: dict[str, Any], overrides: list[tuple[str, str]]):
     """The config of ``options``; ``overrides``: (a stage option as typed, its override) pairs."""
     from jattn.config import load_config
+    from jattn.core.paths import default_config
 
-    return load_config(options["config"], overrides=list(options["set_"] or []), option_overrides=overrides,
-                       seed=options["seed"], run=options["run"])
+    return load_config(options["config"] or default_config(), overrides=list(options["set_"] or []),
+                       option_overrides=overrides, seed=options["seed"], run=options["run"])
 
 
 def _run_stage(item: Stage, options: dict[str, Any]) -> None:
     """Parse the stage's own options, run it, write its artifact, draw its figures."""
+    from jattn.core.paths import run_folder
     from jattn.core.progress import progress_bar
     from jattn.execution import run_stage
 
@@ -67,7 +68,7 @@ def _run_stage(item: Stage, options: dict[str, Any]) -> None:
             keywords[option.keyword] = option.parse(value)
     cfg = _load_config(options, overrides)
     quiet = options["quiet"]
-    run_stage(item, cfg, RUNS / cfg.run.name, keywords, progress_bar(item.command, quiet),
+    run_stage(item, cfg, run_folder(cfg.run.name), keywords, progress_bar(item.command, quiet),
               say=lambda text: _say(quiet, text), warn=lambda text: typer.echo(text, err=True))
 
 
@@ -108,12 +109,12 @@ for _item in STAGES:
 @app.command()
 def draw(
     command: Annotated[str, typer.Argument(help="The stage whose figures to draw again, e.g. point.")],
-    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
+    config: ConfigOpt = None, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
     verbose: VerboseOpt = False, quiet: QuietOpt = False,
 ) -> None:
     """Draw a stage's figures again from its artifacts (as ``make`` does when only their config
     changed)."""
-    from jattn.artifacts import load_artifact
+    from jattn.core.paths import run_folder
     from jattn.execution import draw_figures, load_inputs
 
     known = [item.command for item in STAGES if item.figures]
@@ -121,11 +122,10 @@ def draw(
         raise InputError(f"draw {command!r}: no such stage with figures (one of {', '.join(known)})")
     item = stage(command)
     cfg = _load_config({"config": config, "set_": set_, "seed": seed, "run": run}, [])
-    run_dir = RUNS / cfg.run.name
+    run_dir = run_folder(cfg.run.name)
     artifacts = load_inputs(item, cfg, run_dir)
-    if item.artifact:
-        artifacts[item.artifact] = load_artifact(run_dir, item.artifact, item.load().SCHEMA,
-                                                 cfg.section(*item.sections), rerun=f"jattn {command}")
+    if item.kind:
+        artifacts[item.artifact] = item.kind.load(run_dir, cfg)
     draw_figures(item, cfg, run_dir, artifacts, lambda text: _say(quiet, text))
 
 
@@ -210,16 +210,17 @@ def export_headpose(
                                              "its toys go beside it as <name>_toys.yaml.")] = None,
     traces: Annotated[bool, typer.Option("--traces", help="Also every episode's 10 Hz head track, as "
                                          "<name>_traces.csv.")] = False,
-    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
+    config: ConfigOpt = None, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
     verbose: VerboseOpt = False, quiet: QuietOpt = False,
 ) -> None:
     """Write a run's head-pose samples as CSV (one row per episode) and its toys as YAML."""
-    from jattn.artifacts import headpose_csv, load_artifact
+    from jattn.artifacts import headpose_csv
+    from jattn.artifacts.kinds import HEADPOSE
+    from jattn.core.paths import run_folder
 
     cfg = _load_config({"config": config, "set_": set_, "seed": seed, "run": run}, [])
-    run_dir = RUNS / cfg.run.name
-    headpose = load_artifact(run_dir, "headpose", stage("collect-headpose").load().SCHEMA,
-                             rerun="jattn collect-headpose")
+    run_dir = run_folder(cfg.run.name)
+    headpose = HEADPOSE.load(run_dir)
     out = out or run_dir / "headpose.csv"
     toys = out.with_name(f"{out.stem}_toys.yaml")
     if traces and "frame_start" not in headpose.arrays:
@@ -237,7 +238,7 @@ def import_headpose(
     file: Annotated[Path, typer.Argument(help="A headpose CSV (the columns export-headpose writes).")],
     toys: Annotated[Path | None, typer.Option("--toys", help="The toys file [default: <FILE stem>_toys.yaml "
                                               "beside it].")] = None,
-    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
+    config: ConfigOpt = None, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
     verbose: VerboseOpt = False, quiet: QuietOpt = False,
 ) -> None:
     """Turn a headpose CSV (e.g. recorded from real people) into a run's headpose artifact, for
@@ -245,13 +246,14 @@ def import_headpose(
     import numpy as np
 
     from jattn.artifacts import headpose_csv, sha256_file, write_artifact
+    from jattn.artifacts.kinds import HEADPOSE
     from jattn.artifacts.run_folder import writing
+    from jattn.core.paths import run_folder
 
     cfg = _load_config({"config": config, "set_": set_, "seed": seed, "run": run}, [])
     toys = toys or file.with_name(f"{file.stem}_toys.yaml")
     settings = cfg.evaluate
     arrays = headpose_csv.read(file, toys, settings.same_subject_train + settings.same_subject_test)
-    item = stage("collect-headpose")
     valid = arrays["sample_valid"]
     delays = arrays["delay_estimated_s"][np.isfinite(arrays["delay_estimated_s"])]
     metrics = {"source": "file", "source_csv": str(file), "source_csv_sha256": sha256_file(file),
@@ -259,9 +261,10 @@ def import_headpose(
                "episodes": int(len(valid)), "samples": int(valid.sum()),
                "delay_mean_s": float(delays.mean()) if len(delays) else None,
                "delay_sd_s": float(delays.std()) if len(delays) else None}
-    with writing(RUNS / cfg.run.name, "headpose", "jattn import-headpose"):
-        path = write_artifact(RUNS / cfg.run.name, "headpose", arrays, schema=item.load().SCHEMA,
-                              seed=cfg.run.seed, config=cfg.section(*item.sections), metrics=metrics)
+    run_dir = run_folder(cfg.run.name)
+    with writing(run_dir, HEADPOSE.name, "jattn import-headpose"):
+        path = write_artifact(run_dir, HEADPOSE.name, arrays, schema=HEADPOSE.schema, seed=cfg.run.seed,
+                              config=cfg.section(*HEADPOSE.sections), metrics=metrics)
     _say(quiet, f"wrote {path}: {metrics['samples']} samples of {len(arrays['subject_names'])} subjects "
                 f"from {file}")
 
@@ -283,13 +286,14 @@ def video(
                                                 "the film as a PNG beside each MP4.")] = None,
     gui: Annotated[bool, typer.Option("--gui", help="Show it in PyBullet's window too, in real time "
                                       "(needs a display).")] = False,
-    config: ConfigOpt = DEFAULT_CONFIG, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
+    config: ConfigOpt = None, run: RunOpt = None, set_: SetOpt = None, seed: SeedOpt = None,
     verbose: VerboseOpt = False, quiet: QuietOpt = False,
 ) -> None:
     """Film robot-led episodes of a run as MP4 (10 frames per simulated second): the observer's view,
     Nico's eyes with what it detects, her head speed as in Fig. 4 [default: one episode per
     caregiver style, the one Fig. 4 shows]."""
-    from jattn.artifacts import load_artifact
+    from jattn.artifacts.kinds import HEADPOSE, RBFN, REACH_MODEL
+    from jattn.core.paths import run_folder
     from jattn.core.progress import progress_bar
     from jattn.figures import video as films
     from jattn.world.bullet import require_display
@@ -299,16 +303,10 @@ def video(
     if out is not None:
         films.check_out(out)
     cfg = _load_config({"config": config, "set_": set_, "seed": seed, "run": run}, [])
-    run_dir = RUNS / cfg.run.name
-    collect = stage("collect-headpose")
-    headpose = load_artifact(run_dir, "headpose", collect.load().SCHEMA, cfg.section(*collect.sections),
-                             rerun="jattn collect-headpose")
-    reach_model = load_artifact(run_dir, "reach_model", stage("train-reach").load().SCHEMA,
-                                cfg.section("world"), rerun="jattn train-reach")
-    rbfn = None
-    if closed_loop:
-        rbfn = load_artifact(run_dir, "rbfn", stage("train-rbfn").load().SCHEMA, cfg.section("run", "rbfn"),
-                             rerun="jattn train-rbfn")
+    run_dir = run_folder(cfg.run.name)
+    headpose = HEADPOSE.load(run_dir, cfg)
+    reach_model = REACH_MODEL.load(run_dir, cfg, ("world",))
+    rbfn = RBFN.load(run_dir, cfg) if closed_loop else None
     chosen = films.episodes_to_film(headpose.arrays, list(cfg.world.toys), episode, subject, toy)
     for path in films.film(cfg, run_dir, headpose, reach_model, rbfn, chosen, out, gif, gui, still,
                            progress_bar("video", quiet), lambda text: _say(quiet, text)):

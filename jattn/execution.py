@@ -8,23 +8,23 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from jattn.artifacts import Artifact, load_artifact, write_artifact
+from jattn.artifacts import Artifact, write_artifact
 from jattn.artifacts.run_folder import writing
 from jattn.config import Config
 from jattn.core.progress import Progress, no_progress
-from jattn.registry import Stage, producer, resolve
+from jattn.registry import Stage, resolve
 
 
-def load_inputs(item: Stage, config: Config, run_dir: Path) -> dict[str, Artifact]:
-    """The stage's upstream artifacts, each checked against the config sections it must match."""
-    loaded = {}
+def load_inputs(item: Stage, config: Config, run_dir: Path) -> dict[str, Artifact | None]:
+    """The stage's upstream artifacts, each checked against the config sections it must match
+    (an optional one that is absent: None)."""
+    loaded: dict[str, Artifact | None] = {}
     for inp in item.inputs:
-        if not inp.required and not (run_dir / f"{inp.artifact}.npz").is_file():
-            loaded[inp.artifact] = None
+        name = inp.kind.name
+        if not inp.required and not (run_dir / f"{name}.npz").is_file():
+            loaded[name] = None
             continue
-        writer = producer(inp.artifact)
-        loaded[inp.artifact] = load_artifact(run_dir, inp.artifact, writer.load().SCHEMA,
-                                             config.section(*inp.match), rerun=f"jattn {writer.command}")
+        loaded[name] = inp.kind.load(run_dir, config, inp.match)
     return loaded
 
 
@@ -62,12 +62,12 @@ def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, An
         return {}
     module = item.load()
     with writing(run_dir, item.artifact, f"jattn {item.command}"):
-        data = {inp.artifact: artifacts[inp.artifact] for inp in item.inputs if inp.to_run}
+        data = {inp.kind.name: artifacts[inp.kind.name] for inp in item.inputs if inp.to_run}
         began = time.perf_counter()
         arrays, metrics = _compute(module, config, {**data, **(keywords or {})}, progress)
         wall_s = time.perf_counter() - began
         # The inputs as loaded (a file replaced since would be recorded as what was not used).
-        path = write_artifact(run_dir, item.artifact, arrays, schema=module.SCHEMA, seed=config.run.seed,
+        path = write_artifact(run_dir, item.artifact, arrays, schema=item.kind.schema, seed=config.run.seed,
                               config=config.section(*item.sections), metrics=metrics,
                               inputs={name: art.meta["npz_sha256"] for name, art in artifacts.items()
                                       if art is not None}, wall_s=wall_s)
@@ -77,7 +77,7 @@ def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, An
         for key, value in shown.items() if not isinstance(value, (dict, list))))
     for warning in metrics.get("warnings", []):
         warn(f"warning: {warning}")
-    artifacts[item.artifact] = load_artifact(run_dir, item.artifact, module.SCHEMA)
+    artifacts[item.artifact] = item.kind.load(run_dir)
     if item.afterword:
         for line in resolve(item.afterword)(arrays):
             say(line)

@@ -8,6 +8,12 @@ import pytest
 from filelock import FileLock
 
 from jattn.config import Config, load_config
+from jattn.core.paths import RUNS_VARIABLE
+
+# Every test's runs/ is in its working directory (jattn's default is the checkout's runs/): each
+# test that runs stages works in a folder of its own (``in_tmp``, ``own_run``). Set before any
+# test starts, so that the commands the tests start as subprocesses read it too.
+os.environ[RUNS_VARIABLE] = "runs"
 
 ROOT = Path(__file__).resolve().parent.parent
 CI_CONFIG = ROOT / "configs" / "ci.yaml"

@@ -4,7 +4,7 @@ flag, file or key, exit code 2, and nothing written."""
 import pytest
 
 from jattn.cli import main
-from jattn.figures import video
+from jattn.figures import video_film
 from tests.conftest import CI_CONFIG
 
 HUGE = "1" + "0" * 400  # beyond any float
@@ -79,8 +79,8 @@ def test_each_bad_input_is_one_line_naming_it(capsys, in_tmp, args, expect):
 
 def test_an_out_in_folders_not_there_yet_is_fine_and_the_help_says_so(capsys, tmp_path):
     out = tmp_path / "not" / "yet" / "film.mp4"
-    video.check_out(out)  # the film's folders are made when it is written
-    video.check_out(tmp_path / "FILM.MP4")
+    video_film.check_out(out)  # the film's folders are made when it is written
+    video_film.check_out(tmp_path / "FILM.MP4")
     assert not (tmp_path / "not").exists()
     assert main(["video", "--help"]) == 0
     assert "folders are created" in " ".join(capsys.readouterr().out.replace("│", " ").split())

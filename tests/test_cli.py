@@ -2,9 +2,8 @@ import numpy as np
 import pytest
 import yaml
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import BABBLE
 from jattn.cli import main
-from jattn.stages.babble import SCHEMA
 from tests.conftest import CI_CONFIG
 
 
@@ -69,7 +68,7 @@ def test_help_lists_every_stage(capsys):
 def test_babble_end_to_end_on_the_ci_config(capsys, in_tmp):
     code, out, err = _run(capsys, "babble", "--config", str(CI_CONFIG), "--quiet")
     assert code == 0, err
-    artifact = load_artifact(in_tmp / "runs" / "ci", "babble", SCHEMA)
+    artifact = BABBLE.load(in_tmp / "runs" / "ci")
     samples = yaml.safe_load(CI_CONFIG.read_text())["babble"]["samples"]
     assert artifact.arrays["joint_angles"].shape == (samples, 6)
     assert artifact.arrays["hand_position"].shape == (samples, 3)

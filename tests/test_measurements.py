@@ -2,7 +2,7 @@
 
 import yaml
 
-from jattn.figures import measurements
+from jattn.docs import measurements
 from tests.conftest import ROOT
 
 

@@ -16,15 +16,16 @@ import typer
 from jattn import registry
 from jattn.cli import app
 from jattn.config import Config
-from jattn.imports import Imports
-from jattn.sections import stamp
+from jattn.make import rules
+from jattn.make.sources import Imports
+from jattn.make.stamps import stamp
 from tests.conftest import DEFAULT_CONFIG, ROOT
 
 SECTIONS = {field.name for field in dataclasses.fields(Config)}
 
 
 def test_stages_mk_is_what_the_registry_generates():
-    assert (ROOT / "stages.mk").read_text() == registry.makefile(), \
+    assert (ROOT / "stages.mk").read_text() == rules.makefile(), \
         "stages.mk is stale: run `make registry` and commit it"
 
 
@@ -37,7 +38,7 @@ def test_the_makefile_builds_every_stage_from_stages_mk_and_nothing_by_hand():
         rule = re.search(rf"^\$\(RUNDIR\)/{re.escape(stage.target)}: (.*)$", stages_mk, re.MULTILINE)
         prerequisites = rule.group(1).split()
         assert [p for p in prerequisites if p.endswith(".npz")] == \
-            [f"$(RUNDIR)/{inp.artifact}.npz" for inp in stage.inputs]
+            [f"$(RUNDIR)/{inp.kind.name}.npz" for inp in stage.inputs]
         assert f"$(call section,{' '.join(stage.sections)})" in rule.group(1)
 
 
@@ -52,13 +53,13 @@ def test_each_stage_declares_a_real_module_sections_and_upstream():
     for stage in registry.STAGES:
         assert set(stage.sections) <= SECTIONS and "run" in stage.sections
         for inp in stage.inputs:
-            assert inp.artifact in made, f"{stage.command} reads {inp.artifact} before it is made"
+            assert inp.kind.name in made, f"{stage.command} reads {inp.kind.name} before it is made"
             assert set(inp.match) <= SECTIONS
         if stage.artifact:
-            module = stage.load()
-            assert module.SCHEMA.startswith(f"jattn.{stage.artifact}/") and callable(module.run)
+            assert callable(stage.load().run)
+            assert stage.kind.schema.startswith(f"jattn.{stage.artifact}/")
             made.add(stage.artifact)
-            assert registry.producer(stage.artifact) is stage
+            assert registry.producer(stage.kind) is stage
         for figure in stage.figures:
             assert callable(registry.resolve(figure.draw)) and figure.files
             assert set(figure.sections) <= SECTIONS
@@ -74,24 +75,29 @@ def test_stage_options_do_not_shadow_the_common_ones():
 
 
 def _sources(command: str, redraw: bool = False) -> set[str]:
-    roots = registry.sources(registry.stage(command), redraw)
+    roots = rules.roots(registry.stage(command), redraw)
     return {str(path.relative_to(ROOT)) for path in Imports().sources(roots)}
 
 
 def test_a_rule_depends_on_the_code_it_runs_and_not_on_the_rest():
     compare = _sources("compare-learners")
     assert {"jattn/stages/compare_learners.py", "jattn/learning/passive.py",  # its module, what it imports
-            "jattn/cli.py", "jattn/execution.py", "jattn/registry.py", "jattn/config.py",
+            "jattn/cli.py", "jattn/execution.py", "jattn/registry.py", "jattn/config/loader.py",
             "jattn/artifacts/__init__.py", "jattn/__init__.py", "jattn/stages/__init__.py"} <= compare
     assert "jattn/figures/learners.py" not in compare  # its figure has a redraw rule of its own
     collect = _sources("collect-headpose")
-    assert {"jattn/stages/collect_headpose.py", "jattn/world/scene.py",
-            "jattn/stages/point.py"} <= collect  # an upstream stage's module, imported for its SCHEMA
-    # Neither another stage's code, nor figure code, nor commands of the CLI that no stage runs.
+    assert {"jattn/stages/collect_headpose.py", "jattn/world/scene.py", "jattn/artifacts/kinds.py"} <= collect
+    # Neither another stage's code (its upstream artifacts are read through their kinds), nor
+    # figure code, nor commands of the CLI that no stage runs.
+    assert {path for path in collect if path.startswith("jattn/stages/")} == {
+        "jattn/stages/__init__.py", "jattn/stages/collect_headpose.py"}
     assert not {"jattn/learning/passive.py", "jattn/figures/learners.py", "jattn/figures/social_delay.py",
                 "jattn/figures/report.py", "jattn/figures/video.py", "jattn/sweep/runner.py"} & collect
+    assert not {path for path in _sources("evaluate") if path.startswith("jattn/stages/")} - {
+        "jattn/stages/__init__.py", "jattn/stages/evaluate.py"}
     fig8 = _sources("compare-learners", redraw=True)
-    assert {"jattn/figures/learners.py", "jattn/figures/plots.py", "jattn/stages/compare_learners.py"} <= fig8
+    assert {"jattn/figures/learners.py", "jattn/figures/plots.py"} <= fig8
+    assert not {path for path in fig8 if path.startswith("jattn/stages/")}  # drawn from the artifact
     assert "data/paper.yaml" in fig8  # learners.py draws the paper's curve from it (via figures.report)
     assert not any(path.startswith("data/") for path in collect)
     report = _sources("evaluate", redraw=True)
@@ -103,8 +109,8 @@ def test_a_rule_depends_on_the_code_it_runs_and_not_on_the_rest():
 def test_the_cli_the_rules_start_from_is_the_console_script():
     pyproject = (ROOT / "pyproject.toml").read_text()
     script = re.search(r'^\[project\.scripts\]\njattn = "(.*)"$', pyproject, re.MULTILINE)
-    assert script and script.group(1) == registry.CLI
-    assert callable(registry.resolve(registry.CLI)) and callable(registry.resolve(registry.DRAW))
+    assert script and script.group(1) == rules.CLI
+    assert callable(registry.resolve(rules.CLI)) and callable(registry.resolve(rules.DRAW))
 
 
 def test_imports_follow_what_runs(tmp_path):

@@ -11,8 +11,9 @@ import textwrap
 import numpy as np
 import pytest
 
-import jattn.artifacts as artifacts
-from jattn.artifacts import load_artifact, read_header, write_artifact
+import jattn.artifacts.store as artifacts
+from jattn.artifacts import read_header, write_artifact
+from jattn.artifacts.kinds import BABBLE
 from jattn.artifacts.run_folder import prepare
 from jattn.cli import main
 from jattn.core.errors import InputError
@@ -29,7 +30,7 @@ def _write(run_dir, value):
 
 def _held(run_dir, seeded=True) -> int:
     """The value of the artifact the run holds, after checking its arrays and header agree."""
-    artifact = load_artifact(run_dir, "babble", SCHEMA)
+    artifact = BABBLE.load(run_dir)
     value = artifact.metrics["value"]
     np.testing.assert_array_equal(artifact.arrays["joint_angles"], np.full((3, 6), float(value)))
     assert artifact.meta["seed"] == value or not seeded
@@ -54,7 +55,7 @@ def _steps(tmp_path) -> list[str]:
 KILLER = textwrap.dedent("""
     import os, signal, sys
     import numpy as np
-    import jattn.artifacts as artifacts
+    import jattn.artifacts.store as artifacts
     from pathlib import Path
     stop_after = sys.argv[2]
     def step(done):
@@ -152,7 +153,7 @@ WRITER = textwrap.dedent("""
         return {"joint_angles": np.full((3, 6), float(tag))}, {"value": tag}
     # babble's module, without the simulator it would start (the CLI, locks and writes are real).
     stage = types.ModuleType("jattn.stages.babble")
-    stage.SCHEMA, stage.run = "jattn.babble/1", run
+    stage.run = run
     sys.modules["jattn.stages.babble"] = stage
     sys.exit(main(["babble", "--config", sys.argv[2], "--run", "conc", "--quiet"]))
 """)

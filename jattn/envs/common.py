@@ -1,42 +1,39 @@
 """What both environments share: their config and Nico's forward model, the people option, the
-observation of a head pose, and a live scene for rendered perception and pictures."""
+observation of a head pose, and a live scene for rendered perception and pictures (their
+arguments are ``envs/options``)."""
 
 from __future__ import annotations
 
 import dataclasses
-import re
 from pathlib import Path
 
 import numpy as np
 from gymnasium import spaces
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import REACH_MODEL
 from jattn.config import Config, load_config
 from jattn.core.errors import InputError
-
-PERCEPTIONS = ("statistical", "rendered")
-_PEOPLE = re.compile(r"(named|population)(?::([1-9][0-9]*))?")
+from jattn.core.paths import default_config, run_folder
 
 
-def load(config: str | Path | Config, overrides: tuple[str, ...] | list[str], reach_model: str | Path | None,
-         toys: int | None) -> tuple[Config, dict[str, np.ndarray]]:
-    """The config (a file, with ``overrides``, or a ``Config``), cut to its first ``toys`` toys,
-    and Nico's forward model (``reach_model``: its npz, or a run folder holding it; by default
-    ``runs/<run.name>/``, as the command line finds it). ``ValueError`` in one sentence if not."""
+def load(config: str | Path | Config | None, overrides: tuple[str, ...] | list[str],
+         reach_model: str | Path | None, toys: int | None) -> tuple[Config, dict[str, np.ndarray]]:
+    """The config (a file, with ``overrides``, or a ``Config``; by default the project's
+    ``configs/default.yaml``), cut to its first ``toys`` toys, and Nico's forward model
+    (``reach_model``: its npz, or a run folder holding it; by default ``runs/<run.name>/``, as the
+    command line finds it). ``ValueError`` in one sentence if not."""
     try:
-        cfg = config if isinstance(config, Config) else load_config(Path(config), overrides=list(overrides))
+        path = default_config() if config is None else config
+        cfg = path if isinstance(path, Config) else load_config(Path(path), overrides=list(overrides))
+        folder = Path(reach_model) if reach_model is not None else run_folder(cfg.run.name)
     except InputError as exc:
         raise ValueError(str(exc)) from None
-    path = Path(reach_model) if reach_model is not None else Path("runs") / cfg.run.name
-    run_dir, name = (path.parent, path.stem) if path.suffix == ".npz" else (path, "reach_model")
+    run_dir, name = (folder.parent, folder.stem) if folder.suffix == ".npz" else (folder, REACH_MODEL.name)
     if not (run_dir / f"{name}.npz").is_file():
         raise ValueError(f"reach_model: {run_dir / name}.npz not found; the environments need Nico's forward "
                          "model: run `make` (or `jattn train-reach`) first, or pass reach_model=PATH")
-    from jattn.registry import stage
-
     try:  # made for another world (another body, camera, table) it is stale
-        artifact = load_artifact(run_dir, name, stage("train-reach").load().SCHEMA, cfg.section("world"),
-                                 rerun="jattn train-reach")
+        artifact = REACH_MODEL.load(run_dir, cfg, ("world",), name=name)
     except InputError as exc:
         raise ValueError(str(exc)) from None
     if toys is not None:
@@ -48,34 +45,15 @@ def load(config: str | Path | Config, overrides: tuple[str, ...] | list[str], re
     return cfg, artifact.arrays
 
 
-def people_option(people: str) -> tuple[str, int | None]:
-    """``"named"`` (the config's subjects), ``"population"`` (``learners.caregivers`` drawn per
-    seed) or ``"population:N"`` (N drawn per seed)."""
-    match = _PEOPLE.fullmatch(people) if isinstance(people, str) else None
-    if match is None:
-        raise ValueError(f"people={people!r}: expected 'named', 'population' or 'population:N' (N >= 1 "
-                         "caregivers drawn per seed)")
-    return match.group(1), int(match.group(2)) if match.group(2) else None
-
-
-def with_people(config: Config, people: str) -> Config:
-    mode, count = people_option(people)
+def with_people(config: Config, people: tuple[str, int | None]) -> Config:
+    """The config with the people option (``Options.people_mode``) as its ``learners`` section says it."""
+    mode, count = people
     if mode == "named" and not config.caregiver.subjects:
         raise ValueError("people='named': caregiver.subjects is empty; name some, or draw them "
                          "(people='population')")
     learners = dataclasses.replace(config.learners, people=mode,
                                    **({"caregivers": count} if count is not None else {}))
     return dataclasses.replace(config, learners=learners)
-
-
-def check_choice(name: str, value: str, choices: tuple[str, ...]) -> None:
-    if value not in choices:
-        raise ValueError(f"{name}={value!r}: expected one of {', '.join(map(repr, choices))}")
-
-
-def check_count(name: str, value: int | None, minimum: int) -> None:
-    if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < minimum):
-        raise ValueError(f"{name}={value!r}: expected a whole number >= {minimum}")
 
 
 def head_space() -> dict[str, spaces.Space]:

@@ -1,10 +1,10 @@
 """``jattn/GazeFollowing-v0``: the caregiver-led setting, a 10 Hz frame per step (docs/envs.md).
 
-The world is the learner race's (``evaluation.learner_race.build_world``: the same seed, the
-same people, trackers and test), and a session is the race's reinforcement-learning session
-(``learning.reinforcement.GazeSession`` over ``episodes.learner_world.CaregiverFrames``, from
-the same generators): the project's reinforcement learner driven through this environment
-learns the curve ``compare-learners`` reports, bit for bit.
+Its course is the learner race's (``race.course.build``: the same seed, the same people,
+trackers and test), and a session is the race's reinforcement-learning session
+(``learning.gaze_session.GazeSession`` over ``episodes.caregiver_frames.CaregiverFrames``, from
+the same streams, ``core.streams.RaceStreams``): the project's reinforcement learner driven
+through this environment learns the curve ``compare-learners`` reports, bit for bit.
 
 - **Observation** (what Nico perceives): ``fovea`` -- what Nico looks at, 0 her face, k+1 toy
   k; ``head_pose`` and ``head_tracked`` -- her head pose as Nico's tracker reports it while
@@ -15,10 +15,12 @@ learns the curve ``compare-learners`` reports, bit for bit.
 - **Reward**, per frame: ``reward_interesting_toy`` for the toy that is interesting now,
   ``reward_other_toy`` for another, ``reward_face`` for her face, each times one minus Nico's
   habituation to it.
+- **Arguments**: ``envs.options.GazeFollowingOptions`` (each checked there, before anything
+  renders).
 - **Episode**: one session of ``session_steps`` frames with one caregiver (truncated; never
   terminated). Successive episodes are the race's successive sessions: its caregivers in turn
   (``setting="mixed"``), or one of them (``"same"``, ``subject=``). ``reset(seed=s)`` starts
-  seed s's world at its first session.
+  seed s's course at its first session.
 - **info** (scoring only, never in the observation): ``attended`` (the toy her head is on, -1
   none), ``interesting``, ``true_head_direction``, ``caregiver``, ``session``, ``seed`` and
   ``events`` (her gaze events begun this session: the race's unit of experience).
@@ -34,105 +36,84 @@ import numpy as np
 from gymnasium import spaces
 
 from jattn.config import Config
-from jattn.core.seeding import generator
+from jattn.core.streams import RaceStreams
 from jattn.envs import common
-from jattn.episodes.learner_world import CaregiverFrames
-from jattn.evaluation import learner_race
-from jattn.learning.reinforcement import LOOKING_AT_HER, GazeSession
-
-SETTINGS = ("mixed", "same")
+from jattn.envs.options import GazeFollowingOptions
+from jattn.episodes.caregiver_frames import CaregiverFrames
+from jattn.learning.gaze_session import GazeSession
+from jattn.learning.reinforcement import LOOKING_AT_HER
+from jattn.race import course as courses
+from jattn.race import registry
+from jattn.race.course import Course
 
 
 class GazeFollowingEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, config: str | Path | Config = "configs/default.yaml", overrides: tuple[str, ...] = (),
-                 reach_model: str | Path | None = None, people: str = "population", setting: str = "mixed",
-                 subject: int = 0, toys: int | None = None, perception: str = "statistical",
-                 render_mode: str | None = None, session_steps: int | None = None, pause_s: float | None = None,
-                 p_valid: float | None = None, reward_interesting_toy: float | None = None,
-                 reward_other_toy: float | None = None, reward_face: float | None = None,
-                 habituation_time_steps: float | None = None, recovery_time_steps: float | None = None):
-        """Every parameter left None is the learner race's (``learners`` section and
-        ``learning.reinforcement.ReinforcementParameters`` with the section's overrides).
-        ``config``: a config file (with ``overrides``, dotted.key=value) or a ``Config``;
-        ``reach_model``: Nico's forward model (default ``runs/<run.name>/reach_model.npz``);
-        ``people``: 'named', 'population' or 'population:N'; ``toys``: the first N toys."""
-        common.check_choice("setting", setting, SETTINGS)
-        common.check_choice("perception", perception, common.PERCEPTIONS)
-        if render_mode is not None:
-            common.check_choice("render_mode", render_mode, tuple(self.metadata["render_modes"]))
-        common.check_count("session_steps", session_steps, 1)
-        for name, value in (("pause_s", pause_s), ("habituation_time_steps", habituation_time_steps),
-                            ("recovery_time_steps", recovery_time_steps)):
-            least = 0 if name == "pause_s" else 1
-            if value is not None and not (np.isfinite(value) and value >= least):
-                raise ValueError(f"{name}={value!r}: expected a finite number >= {least}")
-        people_mode, count = common.people_option(people)
-        cfg, self.reach_model = common.load(config, overrides, reach_model, toys)
-        self.config = common.with_people(cfg, people)
+    def __init__(self, config: str | Path | Config | None = None, render_mode: str | None = None,
+                 **options: Any):
+        """``options``: those of ``GazeFollowingOptions`` (config, overrides, reach_model,
+        people, setting, subject, toys, perception, session_steps, pause_s, and the reward and
+        habituation constants); every one left None is the learner race's."""
+        self.options = chosen = GazeFollowingOptions(config=config, render_mode=render_mode, **options)
+        people_mode, count = chosen.people_mode()
+        cfg, self.reach_model = common.load(chosen.config, chosen.overrides, chosen.reach_model, chosen.toys)
+        self.config = common.with_people(cfg, (people_mode, count))
         caregivers = len(self.config.caregiver.subjects) if people_mode == "named" else (
             count or self.config.learners.caregivers)
-        common.check_count("subject", subject, 0)
-        if setting == "same" and subject >= caregivers:
-            raise ValueError(f"subject={subject}: there are {caregivers} caregivers (0 to {caregivers - 1})")
-        chosen = {key: value for key, value in (
-            ("p_valid", p_valid), ("reward_interesting_toy", reward_interesting_toy),
-            ("reward_other_toy", reward_other_toy), ("reward_face", reward_face),
-            ("habituation_time_steps", habituation_time_steps),
-            ("recovery_time_steps", recovery_time_steps)) if value is not None}
-        for name, value in chosen.items():
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
-                raise ValueError(f"{name}={value!r}: expected a finite number")
-        overridden = {**self.config.learners.reinforcement, **chosen}
+        if chosen.setting == "same" and chosen.subject >= caregivers:
+            raise ValueError(f"subject={chosen.subject}: there are {caregivers} caregivers "
+                             f"(0 to {caregivers - 1})")
+        overridden = {**self.config.learners.reinforcement, **chosen.parameters()}
         try:
-            self.parameters = learner_race.make("reinforcement", overridden, self.config, "GazeFollowingEnv")
+            self.parameters = registry.parameters(registry.entry("reinforcement"), overridden, self.config,
+                                                  "GazeFollowingEnv")
         except Exception as exc:  # InputError: one sentence naming the parameter
             raise ValueError(str(exc)) from None
-        self.setting, self.subject = setting, subject
-        self.perception, self.render_mode = perception, render_mode
-        self.session_steps = session_steps or self.config.learners.rl_session_steps
-        self.pause_s = self.config.learners.rl_pause_s if pause_s is None else float(pause_s)
+        self.setting, self.subject = chosen.setting, chosen.subject
+        self.perception, self.render_mode = chosen.perception, render_mode
+        self.session_steps = chosen.session_steps or self.config.learners.rl_session_steps
+        self.pause_s = self.config.learners.rl_pause_s if chosen.pause_s is None else float(chosen.pause_s)
         self.toys = len(self.config.world.toys)
         self.observation_space = spaces.Dict({"fovea": spaces.Discrete(self.toys + 1), **common.head_space()})
         self.action_space = spaces.Discrete(self.toys + 1)
-        self._worlds: dict[int, learner_race.World] = {}
-        self.world: learner_race.World | None = None
+        self._courses: dict[int, Course] = {}
+        self.course: Course | None = None
         self._live: common.LiveScene | None = None
         self._seed, self._session_index, self._steps = 0, -1, 0
         self.session: GazeSession | None = None
 
-    # --- the world ------------------------------------------------------------------------------
+    # --- the course -----------------------------------------------------------------------------
 
     @property
     def group(self) -> list[int]:
         """The caregivers of this env's learner: all of them (mixed), or one (same)."""
-        return list(range(len(self.world.people.subjects))) if self.setting == "mixed" else [self.subject]
+        return list(range(len(self.course.people.subjects))) if self.setting == "mixed" else [self.subject]
 
-    def _world_of(self, seed: int) -> learner_race.World:
-        if seed not in self._worlds:
-            self._worlds = {seed: learner_race.build_world(self.config, seed, self.reach_model)}
-        return self._worlds[seed]
+    def _course_of(self, seed: int) -> Course:
+        if seed not in self._courses:
+            self._courses = {seed: courses.build(self.config, seed, self.reach_model)}
+        return self._courses[seed]
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
-        if seed is not None or self.world is None:
+        if seed is not None or self.course is None:
             self._seed = 0 if seed is None else int(seed)
-            self.world = self._world_of(self._seed)
+            self.course = self._course_of(self._seed)
             self._session_index = -1
             self.close()  # a live scene starts anew with the seed: its camera noise and tracker too
         self._session_index += 1
         session, group = self._session_index, self.group
         caregiver = group[session % len(group)]
-        name = f"compare-learners/rl-{self.setting}-{group[0]}/session-{session}"
+        her_stream, tracker = RaceStreams(self._seed).reinforcement_session(self.setting, group[0], session)
         observe, block = None, CaregiverFrames.BLOCK_EVENTS
         if self.perception == "rendered":  # her frames rendered and tracked an event at a time
             live = self._scene()
-            live.seat(caregiver, self.world.people.heads_m[caregiver])
+            live.seat(caregiver, self.course.people.heads_m[caregiver])
             observe, block = live.track, 1
-        self.stream = CaregiverFrames(self.config, self.world.people, caregiver, self.parameters.p_valid,
-                                      self.pause_s, generator(self._seed, f"{name}/tracker"), observe, block)
-        self.session = GazeSession(self.parameters, self.toys, self.stream, generator(self._seed, name))
+        self.stream = CaregiverFrames(self.config, self.course.people, caregiver, self.parameters.p_valid,
+                                      self.pause_s, tracker, observe, block)
+        self.session = GazeSession(self.parameters, self.toys, self.stream, her_stream)
         self.caregiver, self._steps = caregiver, 0
         return self._observation(), self._info()
 
@@ -166,7 +147,7 @@ class GazeFollowingEnv(gym.Env):
         if self.render_mode != "rgb_array" or self.session is None:
             return None
         live = self._scene()
-        people = self.world.people
+        people = self.course.people
         live.seat(self.caregiver, people.heads_m[self.caregiver])
         looking_at = self.session.looking_at
         target = live.audience.face_m if looking_at == LOOKING_AT_HER else people.toys_perceived_m[looking_at]

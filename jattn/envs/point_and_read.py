@@ -1,6 +1,6 @@
 """``jattn/PointAndRead-v0``: the active setting, a point per step (docs/envs.md).
 
-The world is ``jattn active``'s (``episodes.learner_world.Visits``: the survey rendered once, each
+The world is ``jattn active``'s (``episodes.visits.Visits``: the survey rendered once, each
 caregiver engaged, her tracker calibrated, Nico's points by ``episodes.robot_led.point_for``), from
 the same generators: uniform toy choice through this environment gives the samples ``jattn
 active`` takes with its uniform policy (all of them with ``active.policies: [uniform]``; with
@@ -14,6 +14,7 @@ calibrates the next, so from the second caregiver on its scene is elsewhere).
   at (its sighting, robot frame, m). The first observation, before any point, is all zeros.
 - **Reward**: none (0.0). Active learning has no reward in the paper: a rule chooses the toy
   from its own samples, and is judged by what it learns per point.
+- **Arguments**: ``envs.options.PointAndReadOptions``.
 - **Episode**: ``budget`` points (``active.budget``) for one caregiver (truncated). Successive
   episodes are the caregivers in turn; after the last, the world of the next seed.
 - **info** (scoring only): ``attended`` (the toy she looked at), ``caregiver``, ``point_s`` (the
@@ -30,30 +31,27 @@ import numpy as np
 from gymnasium import spaces
 
 from jattn.config import Config
-from jattn.core.seeding import generator
+from jattn.core.streams import ActiveStreams
 from jattn.core.timing import FRAME_S
 from jattn.envs import common
-from jattn.episodes.learner_world import Visits
+from jattn.envs.options import PointAndReadOptions
 from jattn.episodes.robot_led import point_for
-from jattn.evaluation.learner_race import people_of
+from jattn.episodes.visits import Visits
+from jattn.race.course import people_of
 
 
 class PointAndReadEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 1}
 
-    def __init__(self, config: str | Path | Config = "configs/default.yaml", overrides: tuple[str, ...] = (),
-                 reach_model: str | Path | None = None, people: str = "named", toys: int | None = None,
-                 perception: str = "statistical", render_mode: str | None = None, budget: int | None = None):
-        """``budget`` None: ``active.budget``. The other arguments as ``GazeFollowingEnv``'s."""
-        common.check_choice("perception", perception, common.PERCEPTIONS)
-        if render_mode is not None:
-            common.check_choice("render_mode", render_mode, tuple(self.metadata["render_modes"]))
-        common.check_count("budget", budget, 1)
-        common.people_option(people)
-        cfg, self.reach_model = common.load(config, overrides, reach_model, toys)
-        self.config = common.with_people(cfg, people)
-        self.perception, self.render_mode = perception, render_mode
-        self.budget = budget or self.config.active.budget
+    def __init__(self, config: str | Path | Config | None = None, render_mode: str | None = None,
+                 **options: Any):
+        """``options``: those of ``PointAndReadOptions`` (config, overrides, reach_model, people,
+        toys, perception, budget [default: ``active.budget``]), as ``GazeFollowingEnv``'s."""
+        chosen = PointAndReadOptions(config=config, render_mode=render_mode, **options)
+        cfg, self.reach_model = common.load(chosen.config, chosen.overrides, chosen.reach_model, chosen.toys)
+        self.config = common.with_people(cfg, chosen.people_mode())
+        self.options, self.perception, self.render_mode = chosen, chosen.perception, render_mode
+        self.budget = chosen.budget or self.config.active.budget
         self.toys = len(self.config.world.toys)
         self.observation_space = spaces.Dict({**common.head_space(),
                                               "toy_m": spaces.Box(-10.0, 10.0, (3,), np.float64)})
@@ -71,8 +69,8 @@ class PointAndReadEnv(gym.Env):
         self.caregiver += 1
         index = self.caregiver
         self.audience, self.tracker = self.visits.engage(index)
-        self.world_rng = generator(self._seed, f"active/world/{index}")
-        self.noise = generator(self._seed, f"active/tracker/{index}")
+        streams = ActiveStreams(self._seed)
+        self.world_rng, self.noise = streams.world(index), streams.tracker(index)
         self._points, self._last = 0, None
         return {"head_pose": np.zeros(3), "head_tracked": 0, "toy_m": np.zeros(3)}, {"caregiver": index,
                                                                                      "seed": self._seed}
@@ -81,8 +79,9 @@ class PointAndReadEnv(gym.Env):
         self.close()
         self._seed, self.caregiver = seed, -1
         self.subjects = people_of(self.config, seed)  # named, or drawn for the seed
-        self.visits = Visits(self.config, self.subjects, generator(seed, "active/calibration"),
-                             self.reach_model, (seed, "active"), calibrate=self.perception == "statistical")
+        streams = ActiveStreams(seed)
+        self.visits = Visits(self.config, self.subjects, streams.calibration(), self.reach_model,
+                             streams.camera, calibrate=self.perception == "statistical")
 
     def step(self, action):
         if self.visits is None:

@@ -22,8 +22,8 @@ from joblib import Parallel, delayed
 from jattn.config import Config, SubjectConfig
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
-from jattn.core.seeding import generator
 from jattn.core.shares import even_shares
+from jattn.core.streams import CollectStreams
 from jattn.episodes.audience import Table, engage
 from jattn.episodes.calibration import calibrate
 from jattn.episodes.robot_led import Episode, point_for
@@ -82,7 +82,7 @@ def visit(config: Config, reach_model_arrays: dict[str, np.ndarray], only: list[
     processes give the same session as one. ``point`` must be picklable when ``jobs > 1``
     (``jattn video``'s, which films as it goes, runs in this process: jobs 1)."""
     settings = config.collect
-    people = subjects_for(config, only, generator(config.run.seed, "collect-headpose"))
+    people = subjects_for(config, only, CollectStreams(config.run.seed).subjects())
     mixed_each = even_shares(settings.mixed_test_samples, len(people))
     total = settings.samples_per_subject * len(people) + settings.mixed_test_samples
     table = survey(config, reach_model_arrays, gui)
@@ -106,7 +106,7 @@ def visit(config: Config, reach_model_arrays: dict[str, np.ndarray], only: list[
 
 def survey(config: Config, reach_model_arrays: dict[str, np.ndarray], gui: bool = False) -> Table:
     """Nico's survey of the table (a look at it, then each toy foveated), in a scene of its own."""
-    with Scene(config.world, gui=gui, camera_seed=(config.run.seed, "collect-headpose/survey")) as scene:
+    with Scene(config.world, gui=gui, camera_seed=CollectStreams(config.run.seed).survey_camera) as scene:
         robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
         robot.pose_arm(np.zeros(6))
         perceived = robot.perceive_toys()
@@ -133,8 +133,9 @@ def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table:
     """Caregiver ``index`` seated across the table: engage her, calibrate (statistical mode),
     learn how still she looks, then her own points and her share of the mixed test set."""
     settings, seed = config.collect, config.run.seed
-    rng = generator(seed, f"collect-headpose/subject/{index}")
-    with Scene(config.world, gui=gui, camera_seed=(seed, f"collect-headpose/subject/{index}")) as scene:
+    streams = CollectStreams(seed)
+    rng = streams.subject(index)
+    with Scene(config.world, gui=gui, camera_seed=streams.subject_camera(index)) as scene:
         robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
         robot.pose_arm(np.zeros(6))
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
@@ -144,14 +145,14 @@ def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table:
         if settings.perception == "statistical":
             # The tracker's noise from a generator of its own, so that every draw of the world
             # (toys, responses) is the rendered mode's on the same seed.
-            noise = generator(seed, f"collect-headpose/tracker/{index}")
+            noise = streams.tracker(index)
             tracker, truth, tracked = calibrate(robot, audience, table, settings.calibration_frames,
                                                 settings.calibration_neighbours, noise)
             statistical = (tracker, noise)
             calibration.append((index, truth, tracked, tracker))
         # Her sway while she sits still, from a generator of its own: the session's draws
         # (toys, responses) stay those of a robot with a fixed threshold.
-        still_rng = generator(seed, f"collect-headpose/still/{index}")
+        still_rng = streams.still(index)
         audience = watch_still(robot, audience, still_rng, statistical)
         choice = None
         if settings.toy_choice == "uniform" and settings.stop == "fixed":  # the paper's protocol
@@ -182,7 +183,7 @@ def _choose_and_point(robot: Robot, audience, table: Table, subject: SubjectConf
 
     chosen = collect(point_at, settings.toy_choice, settings.stop, settings.samples_per_subject,
                      settings.choice, np.array(table.perceived_m),
-                     generator(config.run.seed, f"collect-headpose/toy-choice/{index}"))
+                     CollectStreams(config.run.seed).toy_choice(index))
     think_ms = 1000 * np.array(chosen.think_s or [0.0])
     return own, {"samples": len(own), "reason": chosen.stop_reason, "estimated_accuracy": chosen.stop_estimate,
                  "think_ms_median": float(np.median(think_ms)), "think_ms_max": float(think_ms.max())}

@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+from jattn.figures.text import interval
+
 SETTINGS = (("same", "Same-subject"), ("mixed", "Mixed"))
 
 
@@ -14,28 +16,18 @@ def _level(level: float) -> str:
     return f"{100 * level:g}"  # as stages/active.level_key names it
 
 
-def _num(value: float, unit: str = "") -> str:
-    """Two significant figures at least: 5.3, 31, 2.4 min."""
-    return f"{value:.1f}{unit}" if value < 10 else f"{value:.0f}{unit}"
-
-
-def _interval(summary: dict, unit: str = "") -> str:
-    return (f"{_num(summary['mean'], unit)} [{_num(summary['low'])}, {_num(summary['high'])}]"
-            if summary["mean"] is not None else "—")
-
-
 def _reached(summary: dict) -> str:
     """Points (or minutes) to a level over the seeds that reached it, and how many did."""
     if summary["mean"] is None:
         return f"not within {summary['budget']:.0f} (0/{summary['seeds']})"
-    return f"{_interval(summary)}, {summary['seeds_reached']}/{summary['seeds']}"
+    return f"{interval(summary)}, {summary['seeds_reached']}/{summary['seeds']}"
 
 
 def _factor(summary: dict) -> str:
     if summary["mean"] is None:
         return f"n/a (0/{summary['seeds']})"
     bound = "more than " if summary["more_than"] else ""
-    return (f"{bound}{summary['mean']:.2f}× [{summary['low']:.2f}, {summary['high']:.2f}], "
+    return (f"{bound}{interval(summary, digits=2, unit='×')}, "
             f"{summary['active_seeds_reached']}/{summary['seeds']}")
 
 
@@ -51,7 +43,8 @@ def _level_table(m: dict, setting: str, title: str, policies: list[str]) -> list
         for level in levels:
             name = f"{_level(level)}_{setting}_{p}"
             factor = "— (the reference)" if p == "uniform" else _factor(m[f"factor_{name}"])
-            cells += [_reached(m[f"points_to_{name}"]), _interval(m[f"minutes_to_{name}"], " min"), factor]
+            minutes = interval(m[f"minutes_to_{name}"], unit=" min", missing="—")
+            cells += [_reached(m[f"points_to_{name}"]), minutes, factor]
         lines.append(f"| {p} | " + " | ".join(cells) + " |")
     return lines + [""]
 

@@ -11,15 +11,18 @@ import numpy as np
 from jattn.artifacts import Artifact
 from jattn.config import Config
 from jattn.core.timing import FRAME_S
-from jattn.evaluation.experience import CONTROLS, curves_of, experience
 from jattn.evaluation.intervals import t_interval
 from jattn.figures.plots import pyplot, save
 from jattn.figures.report import load_paper
+from jattn.race.control import CONTROLS
+from jattn.race.experience import experience, raced
 
-CURVES = (("active", "tab:blue", "active: Nico points (the paper)"),
-          ("passive", "tab:brown", "passive, toys placed anew (after Nagai et al.)"),
-          ("passive_fixed", "tab:olive", "passive, toys where they are"),
-          ("rl", "tab:green", "reinforcement (after Triesch et al.)"))
+# Each raced curve's colour and label, by its key in the learners artifact (a learner added to the
+# race's registry without one takes the next colour and its key).
+CURVES = {"active": ("tab:blue", "active: Nico points (the paper)"),
+          "passive": ("tab:brown", "passive, toys placed anew (after Nagai et al.)"),
+          "passive_fixed": ("tab:olive", "passive, toys where they are"),
+          "rl": ("tab:green", "reinforcement (after Triesch et al.)")}
 SETTING_TITLES = {"same": "same-subject (one learner per caregiver)", "mixed": "mixed (one learner of all)"}
 CONTROL_STYLE = {"rbfn_pointing": ("tab:blue", "-", "RBFN on Nico's points (the active learner)"),
                  "network_pointing": ("tab:purple", "-", "passive's network on Nico's points"),
@@ -48,9 +51,10 @@ def _learning_curves(arrays: dict[str, np.ndarray], toys: int, run_dir: Path) ->
     for column, setting in enumerate(("same", "mixed")):
         for row, unit in enumerate(("events", "time")):
             axis = axes[row, column]
-            for name, colour, label in CURVES:
-                if (name, setting) not in curves_of(name):
+            for name, raced_in in raced():
+                if raced_in != setting:
                     continue
+                colour, label = CURVES.get(name, (None, name))
                 x = experience(arrays, name, setting, unit) / (60 if unit == "time" else 1)
                 _band(axis, x, arrays[f"accuracy_{name}_{setting}"], colour, label)
             axis.axhline(1 / toys, color="grey", ls=":", lw=1, label=f"chance ({toys} toys)")

@@ -3,17 +3,23 @@ from ``runs/<run>/learners.yaml`` and ``learners_tuning.yaml``; nothing here com
 
 from __future__ import annotations
 
-NAMES = (("active", "active: Nico points (the paper)"),
-         ("passive", "passive, toys placed anew (after Nagai et al. 2003)"),
-         ("passive_fixed", "passive, toys where they are"),
-         ("rl", "reinforcement (after Triesch et al. 2006)"))
+from jattn.figures.text import interval
+from jattn.race import registry
+from jattn.race.learner import EVENTS, FRAMES, POINTS
+
+# Each raced curve's name in the tables, by its key in the learners artifact (a learner added to
+# the race's registry without one is named by its key).
+NAMES = {"active": "active: Nico points (the paper)",
+         "passive": "passive, toys placed anew (after Nagai et al. 2003)",
+         "passive_fixed": "passive, toys where they are",
+         "rl": "reinforcement (after Triesch et al. 2006)"}
+UNITS = {POINTS: "points", EVENTS: "events", FRAMES: "steps"}  # what a learner's checkpoints count
 SETTINGS = (("same", "Same-subject (one learner per caregiver, her experience alone; the paper's Fig. 8)"),
             ("mixed", "Mixed (one learner of all caregivers, in turn)"))
 CONTROLS = (("rbfn_pointing", "the paper's RBFN", "Nico's points"),
             ("network_pointing", "the passive learner's network", "Nico's points"),
             ("rbfn_gazefollowing", "the paper's RBFN", "gaze-following labels"),
             ("network_gazefollowing", "the passive learner's network", "gaze-following labels"))
-TUNED = ("active", "passive", "reinforcement")  # the learners tune-learners searches for
 # What each learner receives: the side-by-side table (inputs and updates; budgets and tuning
 # come from the artifacts).
 RECEIVES = {
@@ -30,11 +36,8 @@ RECEIVES = {
 
 
 def _interval(record: dict, scale: float = 1.0, digits: int = 0) -> str:
-    if record["mean"] is None:
-        return "n/a"
-    fmt = f"{{:,.{digits}f}}"
-    return (f"{fmt.format(scale * record['mean'])} [{fmt.format(scale * record['low'])}, "
-            f"{fmt.format(scale * record['high'])}]")
+    """This section's intervals: fixed ``digits``, thousands comma-grouped, 'n/a' for no mean."""
+    return interval(record, scale=scale, digits=digits, thousands=True, missing="n/a")
 
 
 def _reached(record: dict, unit: str, scale: float = 1.0) -> str:
@@ -71,13 +74,13 @@ def section(learners: dict | None, tuning: dict | None, paper: dict) -> str:
                   "| learner | accuracy at its budget | "
                   + " | ".join(f"events to {level}%" for level in levels) + " | area under the curve |",
                   "|---|---|" + "---|" * len(levels) + "---|"]
-        for name, label in NAMES:
-            key = f"{name}_{setting}"
+        for item, run in registry.runs():
+            key = f"{run.key}_{setting}"
             if f"budget_{key}" not in m:
                 continue
-            unit = "points" if name == "active" else "events"
-            lines.append(f"| {label} | {_interval(m[f'final_accuracy_{key}'], 100, 1)}% after "
-                         f"{m[f'budget_{key}']:,} {'steps' if name == 'rl' else unit} | "
+            unit = "points" if item.unit == POINTS else "events"  # events_to: her gaze events
+            lines.append(f"| {NAMES.get(run.key, run.key)} | {_interval(m[f'final_accuracy_{key}'], 100, 1)}% "
+                         f"after {m[f'budget_{key}']:,} {UNITS[item.unit]} | "
                          + " | ".join(_reached(m[f"events_to_{level}_{key}"], unit) for level in levels)
                          + f" | {100 * m[f'auc_{key}']:.1f}% |")
         lines.append("")
@@ -86,8 +89,9 @@ def section(learners: dict | None, tuning: dict | None, paper: dict) -> str:
               "\"More than\": a baseline did not reach it on some seed, and its budget stands in. "
               "The paper says \"a factor of at least 50\" (sec. V, from the literature's numbers).", "",
               "| setting | baseline | level | in her gaze events | in her time |", "|---|---|---|---|---|"]
+    baselines = [run.key for item, run in registry.runs() if run.baseline and item.name != registry.REFERENCE]
     for setting, _ in SETTINGS:
-        for baseline in ("passive", "rl"):
+        for baseline in baselines:
             for level in levels:
                 lines.append(f"| {setting} | {baseline} | {level}% | "
                              f"{_factor(m[f'factor_events_{level}_{baseline}_{setting}'])} | "
@@ -113,25 +117,22 @@ def _control(m: dict, levels: list[int]) -> str:
 
 def _receives(config: dict, tuning: dict | None) -> str:
     settings = config["learners"]
-    budgets = {"active": f"{settings['active_checkpoints'][-1]:,} points mixed, "
-                         f"{settings['active_same_checkpoints'][-1]:,} per caregiver same",
-               "passive": f"{settings['passive_checkpoints'][-1]:,} events mixed, "
-                          f"{settings['passive_same_checkpoints'][-1]:,} per caregiver same",
-               "rl": f"{settings['reinforcement_checkpoints'][-1]:,} steps mixed, "
-                     f"{settings['reinforcement_same_checkpoints'][-1]:,} per caregiver same"}
     rows = ["**What each learner receives.**", "",
             "| learner | inputs (all from Nico's perception) | updates | budget | tuning candidates | "
             "tuning objective |", "|---|---|---|---|---|---|"]
-    for name, tuned in (("active", "active"), ("passive", "passive"), ("rl", "reinforcement")):
-        if tuning is None:
+    for item in registry.LEARNERS:
+        name, tuned, unit = item.artifact_key, item.name, UNITS[item.unit]
+        budget = (f"{settings[f'{tuned}_checkpoints'][-1]:,} {unit} mixed, "
+                  f"{settings[f'{tuned}_same_checkpoints'][-1]:,} per caregiver same")
+        if tuning is None or f"candidates_{tuned}" not in tuning["metrics"]:
             candidates, objective = "not tuned in this run", "-"
         else:
             t = tuning["metrics"]
             candidates = (f"{len(t[f'candidates_{tuned}'])} ({len(t[f'tuned_{tuned}'])} dimensions: "
                           f"{', '.join(t[f'tuned_{tuned}'])})")
             objective = f"{t['objective']}, seeds {t['seeds']}"
-        inputs, updates = RECEIVES[name]
-        rows.append(f"| {name} | {inputs} | {updates} | {budgets[name]} | {candidates} | {objective} |")
+        inputs, updates = RECEIVES.get(name, ("-", "-"))
+        rows.append(f"| {name} | {inputs} | {updates} | {budget} | {candidates} | {objective} |")
     return "\n".join(rows)
 
 
@@ -146,7 +147,8 @@ def _tuning(learners: dict, tuning: dict | None) -> str:
             f"none reported above; {t['setting']} setting; objective: {t['objective']}). A winner within "
             f"{100 * t['edge']:.0f}% of its range's end is flagged.", "",
             "| learner | parameter | range | winner | on the edge |", "|---|---|---|---|---|"]
-    for key in TUNED:
+    tuned = [item.name for item in registry.LEARNERS if f"best_{item.name}" in t]
+    for key in tuned:
         best = t[f"best_{key}"]
         for parameter, (scale, low, high) in t[f"tuned_{key}"].items():
             winner = best.get(parameter, "module default")
@@ -154,8 +156,8 @@ def _tuning(learners: dict, tuning: dict | None) -> str:
             rows.append(f"| {key} | {parameter} | {low:g}-{high:g} ({scale}) | {winner} | {edge} |")
     scores = "; ".join(f"{key} {100 * t[f'score_default_{key}']:.1f}% -> "
                        f"{100 * t[f'score_best_{key}']:.1f}% (candidate {t[f'best_candidate_{key}']})"
-                       for key in TUNED)
-    same = all(used[key] == t[f"best_{key}"] for key in TUNED)
+                       for key in tuned)
+    same = all(used[key] == t[f"best_{key}"] for key in tuned)
     verdict = ("The comparison ran with the search's winners." if same else
                "**The comparison's parameters differ from the search's winners** (`learners.*` in the config).")
     return "\n".join(rows + ["", f"Objective, module defaults -> winner: {scores}. {verdict}"])

@@ -14,11 +14,12 @@ import yaml
 from jattn.artifacts import Artifact, atomic_write_bytes, read_header
 from jattn.config import Config
 from jattn.core.errors import InputError
+from jattn.core.paths import data_file
 from jattn.core.timing import FRAME_S
 from jattn.figures import active_report, learners_report, sweep_report
 from jattn.figures.social_delay import WINDOW_S
 
-PAPER = Path(__file__).resolve().parents[2] / "data" / "paper.yaml"
+PAPER = "paper.yaml"  # in the project's data/
 # The default runs of earlier worlds, oldest first, with what made each what it was.
 WORLDS = (("earlier world", "earlier_world.yaml",
            "heads that drifted to rest over seconds, Nico told where she sits, toys located once per run"),
@@ -34,16 +35,16 @@ FIGURES = (("fig2.png", "Fig. 2: pointing at the six toys"),
            ("fig8.png", "Fig. 8, measured: the active, passive and reinforcement learners on one world"))
 
 
-def load_paper(path: Path = PAPER) -> dict:
+def load_paper(path: Path | None = None) -> dict:
     """The paper's numbers (``data/paper.yaml``)."""
-    return _load(path, "the paper's numbers")
+    return _load(path or data_file(PAPER), "the paper's numbers")
 
 
-def load_worlds(folder: Path = PAPER.parent) -> list[dict]:
+def load_worlds(folder: Path | None = None) -> list[dict]:
     """The default runs' numbers in earlier worlds (``data/*_world.yaml``), oldest first, each with
     its ``label`` and ``description``."""
-    return [{**_load(folder / name, f"the {label}'s numbers"), "label": label, "description": description}
-            for label, name, description in WORLDS]
+    return [{**_load(folder / name if folder else data_file(name), f"the {label}'s numbers"), "label": label,
+             "description": description} for label, name, description in WORLDS]
 
 
 def _load(path: Path, what: str) -> dict:

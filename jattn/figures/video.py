@@ -21,18 +21,20 @@ her head settles, reads the toy through her network, looks at it and points. The
 toy and her response are drawn from a generator of the video's own
 (``video/closed-loop/<subject>``): a fresh trial in the same world, not one of
 ``evaluate``'s. Only rendered-perception runs of the paper's protocol can be filmed.
+
+Here: choosing the episodes, the replay and its check, what the camera shoots, the closed-loop
+trial. ``video_compose`` lays each shot out with the speed strip and caption (drawn by
+``video_frames``); ``video_film`` writes the MP4, GIF and still.
 """
 
 from __future__ import annotations
 
 import contextlib
-import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import partial
 from pathlib import Path
 
-import cv2
 import numpy as np
 
 from jattn.artifacts import Artifact
@@ -40,15 +42,16 @@ from jattn.artifacts.rbfn import MIXED
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
-from jattn.core.seeding import generator
+from jattn.core.streams import closed_loop_film
 from jattn.core.timing import FRAME_S
 from jattn.episodes.audience import engage
 from jattn.episodes.robot_led import Episode, point_for
 from jattn.episodes.session import visit
 from jattn.evaluation.closed_loop import trial
 from jattn.figures import video_frames as draw
-from jattn.figures.images import write_png
 from jattn.figures.social_delay import typical_episode
+from jattn.figures.video_compose import Shot, compose, episode_frames
+from jattn.figures.video_film import Film, check_out
 from jattn.learning.attention import networks_from_arrays
 from jattn.learning.rbfn import RBFNetworkRegressor
 from jattn.perception.locate import Sighting
@@ -57,17 +60,7 @@ from jattn.world import subjects as behaviour
 from jattn.world.scene import Scene
 
 OBSERVER_VFOV_DEG = 50.0
-GIF_SCALE = 0.5  # GIFs are for slides and READMEs: half size keeps them small
 CLOSED_LOOP_HOLD_S = 2.0  # the point is held this long at the end of the trial
-
-
-@dataclass
-class Shot:
-    """One frame's pictures before composing: the observer's view and the annotated eyes."""
-
-    observer: np.ndarray
-    left: np.ndarray
-    right: np.ndarray
 
 
 @dataclass
@@ -124,79 +117,6 @@ class Camera:
             draw.draw_ball(image, camera, hand.position, "hand", draw.BLUE)
         return (draw.label_panel(images[0], f"Nico's left eye: {doing}"),
                 draw.label_panel(images[1], "right eye"))
-
-
-class Film:
-    """One MP4 being written (to a hidden partial file, renamed when closed), its GIF, and a still
-    PNG of the frame at ``still_s`` into the episode."""
-
-    def __init__(self, path: Path, gif: bool, still_s: float | None = None):
-        self.path, self.gif = path, gif
-        self.still = None if still_s is None else int(round(still_s / FRAME_S))
-        self.still_image: np.ndarray | None = None
-        self.partial = path.with_name(f".{path.stem}.partial{path.suffix}")
-        self.gif_frames: list[np.ndarray] = []
-        self.frames = 0
-        self._writer: cv2.VideoWriter | None = None
-
-    def add(self, frame_rgb: np.ndarray) -> None:
-        if self._writer is None:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            height, width = frame_rgb.shape[:2]
-            self._writer = cv2.VideoWriter(str(self.partial), cv2.CAP_FFMPEG, cv2.VideoWriter_fourcc(*"mp4v"),
-                                           1 / FRAME_S, (width, height))
-            if not self._writer.isOpened():
-                raise InputError(f"{self.path}: OpenCV cannot write MP4 here (its FFmpeg back end is "
-                                 "missing); install opencv-python-headless from PyPI")
-        self._writer.write(cv2.cvtColor(frame_rgb, cv2.COLOR_RGB2BGR))
-        if self.frames == self.still:
-            self.still_image = frame_rgb
-        self.frames += 1
-        if self.gif:
-            small = cv2.resize(frame_rgb, None, fx=GIF_SCALE, fy=GIF_SCALE, interpolation=cv2.INTER_AREA)
-            self.gif_frames.append(cv2.cvtColor(small, cv2.COLOR_RGB2BGR))
-
-    def close(self) -> list[Path]:
-        """Finish the files; the paths written."""
-        if self.still is not None and self.still_image is None:
-            raise InputError(f"--still: the film of {self.path.name} is only {self.frames * FRAME_S:.1f} s "
-                             "long")
-        self._writer.release()
-        os.replace(self.partial, self.path)
-        written = [self.path]
-        if self.still_image is not None:
-            written.append(write_png(self.path.with_suffix(".png"), self.still_image))
-        if self.gif:
-            gif = self.path.with_suffix(".gif")
-            partial = gif.with_name(f".{gif.stem}.partial.gif")
-            animation = cv2.Animation()
-            animation.frames = self.gif_frames
-            animation.durations = [int(round(1000 * FRAME_S))] * len(self.gif_frames)
-            animation.loop_count = 0
-            if not cv2.imwriteanimation(str(partial), animation):  # pragma: no cover
-                raise InputError(f"{gif}: OpenCV could not write the GIF")
-            os.replace(partial, gif)
-            written.append(gif)
-        return written
-
-    def discard(self) -> None:
-        if self._writer is not None:
-            self._writer.release()
-        self.partial.unlink(missing_ok=True)
-
-
-def check_out(out: Path) -> None:
-    """``--out``: a file name ending .mp4 (what the writer makes: OpenCV's FFmpeg picks the
-    container by it) whose folders exist or can be made -- refused before any replay."""
-    if out.is_dir():
-        raise InputError(f"--out {out} is a folder; pass a file name ending .mp4")
-    if out.suffix.lower() != ".mp4":
-        raise InputError(f"--out {out}: the film is an MP4; pass a file name ending .mp4")
-    for folder in out.parents:
-        if folder.exists():
-            if not folder.is_dir():
-                raise InputError(f"--out {out}: {folder} is a file, not a folder; pass a path in a folder")
-            break
 
 
 def episodes_to_film(arrays: dict[str, np.ndarray], toy_names: list[str], episode: int | None,
@@ -264,7 +184,7 @@ def film(config: Config, run_dir: Path, headpose: Artifact, reach_model: Artifac
         style = str(arrays["subject_style"][episode.subject])
         caption = (f"{name} (style {style}), episode {k}: Nico points at {toy_names[episode.toy]}; "
                    f"she looks at {toy_names[episode.attended]}")
-        for frame in _episode_frames(camera, episode, float(arrays["extraction_s"][k]), caption, config):
+        for frame in episode_frames(camera.shots, episode, float(arrays["extraction_s"][k]), caption, config):
             films[k].add(frame)
         subjects[k] = episode.subject
         say(f"filmed episode {k} ({name}, {films[k].frames} frames)")
@@ -323,48 +243,6 @@ def _check_replay(run_dir: Path, arrays: dict[str, np.ndarray], k: int, episode:
                          "again, then film")
 
 
-def _phase(now_s: float, episode: Episode, extraction_s: float, config: Config) -> str:
-    settings = config.collect
-    if now_s < settings.look_at_toy_s:
-        return "Nico looks at the toy and records where it is"
-    if now_s < episode.start_s:
-        return "Nico looks back at her"
-    if now_s < episode.complete_s:
-        return "Nico points (no visual feedback)"
-    if abs(now_s - (episode.complete_s + extraction_s)) < FRAME_S / 2:
-        return "the sample: her head pose now"
-    if now_s < episode.retract_s:
-        return "the arm holds"
-    if now_s < episode.retract_s + settings.retract_s:
-        return "the arm retracts"
-    return "Nico watches her"
-
-
-def _episode_frames(camera: Camera, episode: Episode, extraction_s: float, caption: str,
-                    config: Config) -> list[np.ndarray]:
-    markers = [draw.Marker(episode.start_s, "arm starts", draw.GREEN),
-               draw.Marker(episode.complete_s, "arm stops", draw.RED),
-               draw.Marker(episode.complete_s + extraction_s, f"sample (+{extraction_s:.1f} s)", draw.BLACK)]
-    if np.isfinite(episode.delay_estimated_s):
-        markers.append(draw.Marker(episode.complete_s + episode.delay_estimated_s,
-                                   f"still (delay {episode.delay_estimated_s:.2f} s)", draw.BLUE))
-    return _compose(camera.shots, episode.times_s, episode.tracked, markers, caption,
-                    lambda now: _phase(now, episode, extraction_s, config), config)
-
-
-def _compose(shots: list[Shot], times_s: np.ndarray, tracked: np.ndarray, markers: list[draw.Marker],
-             caption: str, phase: Callable[[float], str], config: Config) -> list[np.ndarray]:
-    """The film's frames: each shot with the speed strip up to it and the caption."""
-    frames = []
-    for k, shot in enumerate(shots):
-        strip = draw.speed_strip(shot.observer.shape[1] + shot.left.shape[1], times_s, tracked, k,
-                                 config.collect.box_filter_frames, markers)
-        now = float(times_s[k])
-        frames.append(draw.compose(shot.observer, shot.left, shot.right, strip,
-                                   (caption, f"t = {now:4.1f} s: {phase(now)}")))
-    return frames
-
-
 def _loop_phase(now_s: float, watched: int, verdict: str, config: Config) -> str:
     onset = config.evaluate.closed_loop_onset_s
     if now_s < onset:
@@ -383,12 +261,12 @@ def _closed_loop(config: Config, arrays: dict[str, np.ndarray], reach_model: Art
     perceived, true = arrays["toy_perceived_m"], arrays["toy_true_m"]
     toy_names = list(config.world.toys)
     camera = Camera(config, perceived, -1, "")
-    with Scene(config.world, gui=gui, camera_seed=(config.run.seed, f"video/closed-loop/{name}")) as scene:
+    rng, camera_seed = closed_loop_film(config.run.seed, name)
+    with Scene(config.world, gui=gui, camera_seed=camera_seed) as scene:
         robot = Robot(scene, config, Arm.from_arrays(reach_model.arrays))
         shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
         audience = engage(robot, person, arrays["subject_seat_m"][index])
-        rng = generator(config.run.seed, f"video/closed-loop/{name}")
         subject = behaviour.subject_from_arrays(arrays, index)
         outcome, point = trial(robot, audience, subject, index, (networks[name], networks[MIXED]), perceived,
                                true, shoulder, config, rng, camera)
@@ -411,6 +289,6 @@ def _closed_loop(config: Config, arrays: dict[str, np.ndarray], reach_model: Art
     markers = [draw.Marker(onset, "she decides", draw.GREEN)]
     if np.isfinite(outcome.settle_s):
         markers.append(draw.Marker(onset + outcome.settle_s, "Nico reads her", draw.RED))
-    for frame in _compose(camera.shots, times, tracked, markers, caption,
+    for frame in compose(camera.shots, times, tracked, markers, caption,
                           partial(_loop_phase, watched=watched, verdict=verdict, config=config), config):
         film.add(frame)

@@ -1,12 +1,12 @@
 """``active``: Nico chooses which toy to point at, and when it has learned enough (beyond the paper).
 
-Per seed, one statistical world (``episodes/learner_world``: the scene rendered for the
-survey and a tracker calibration per caregiver). For each caregiver and each policy of
-``active.policies`` (``learning/toy_choice``), Nico points ``active.budget`` times, choosing
-each toy from its own samples so far. Each policy starts from the same world draws, so the
-policies differ only by the toys they choose. Along the way the stopping rule ``estimate``
-records where it would have stopped and what Nico then believed its accuracy to be. The
-points go on to the budget, for the learning curves.
+Per seed, one statistical world (``episodes/visits``: the scene rendered for the survey and
+a tracker calibration per caregiver; its streams ``core/streams.ActiveStreams``). For each
+caregiver and each policy of ``active.policies`` (``learning/toy_choice``), Nico points
+``active.budget`` times, choosing each toy from its own samples so far. Each policy starts from
+the same world draws, so the policies differ only by the toys they choose. Along the way the
+stopping rule ``estimate`` records where it would have stopped and what Nico then believed its
+accuracy to be. The points go on to the budget, for the learning curves.
 
 Scoring (never seen by a policy), on held-out caregiver-led trials
 (``active.test_trials_per_subject`` per caregiver, her toy uniform, her resting pose as
@@ -36,15 +36,15 @@ from jattn.artifacts import Artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
-from jattn.core.seeding import generator
+from jattn.core.streams import ActiveStreams
 from jattn.core.timing import FRAME_S
-from jattn.episodes.learner_world import rest_poses, visit_people
+from jattn.episodes.people import rest_poses
 from jattn.episodes.robot_led import point_for
+from jattn.episodes.visits import visit_people
 from jattn.evaluation.intervals import crossings, factor_summary, level_summary
 from jattn.learning.active import ActiveLearner
 from jattn.learning.toy_choice import Collection, collect
 
-SCHEMA = "jattn.active/2"  # 2: crossings of fixed levels per seed, point_s
 REASONS = ("target", "no gain", "budget")  # stop_reason_* codes
 
 
@@ -82,9 +82,9 @@ def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> d
             collected[policy].append(run)
             point_s[policy].append(lengths)
 
-    people = visit_people(config, subjects, generator(seed, "active/calibration"), reach_model, visit,
-                          (seed, "active"))
-    test_rng, test_noise = generator(seed, "active/test"), generator(seed, "active/test-tracker")
+    streams = ActiveStreams(seed)
+    people = visit_people(config, subjects, streams.calibration(), reach_model, visit, streams.camera)
+    test_rng, test_noise = streams.test(), streams.test_tracker()
     tests = []
     for index in range(len(subjects)):
         toys = test_rng.integers(len(people.toys_true_m), size=settings.test_trials_per_subject)
@@ -92,7 +92,7 @@ def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> d
     out: dict[str, np.ndarray] = {}
     everyone = list(range(len(subjects)))
     for policy, runs in collected.items():
-        scorer = _Scorer(config, people.toys_perceived_m, tests, generator(seed, f"active/scoring/{policy}"))
+        scorer = _Scorer(config, people.toys_perceived_m, tests, streams.scoring(policy))
         poses = np.array([run.network.head_poses for run in runs])  # (S, budget, 3)
         targets = np.array([run.network.targets_m for run in runs])
         out[f"same_{policy}"] = np.array([[scorer(poses[s, :n], targets[s, :n], [s])
@@ -119,7 +119,8 @@ def _collect(config: Config, seed: int, policy: str, robot, audience, table, ind
     point lasted (s of her time). The world's draws (sightings, responses) and the tracker's
     noise start alike for every policy."""
     subject = list(config.caregiver.subjects.values())[index]
-    world, noise = generator(seed, f"active/world/{index}"), generator(seed, f"active/tracker/{index}")
+    streams = ActiveStreams(seed)
+    world, noise = streams.world(index), streams.tracker(index)
     point_s: list[float] = []
 
     def point(toy: int) -> tuple[np.ndarray, np.ndarray]:
@@ -129,7 +130,7 @@ def _collect(config: Config, seed: int, policy: str, robot, audience, table, ind
         return episode.pose_at(episode.complete_s + config.collect.extraction_delay_s), episode.toy_position_m
 
     return collect(point, policy, "estimate", config.active.budget, config.collect.choice, table.perceived_m,
-                   generator(seed, f"active/choice/{policy}/{index}"), through_budget=True), point_s
+                   streams.choice(policy, index), through_budget=True), point_s
 
 
 class _Scorer:

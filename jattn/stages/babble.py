@@ -13,8 +13,6 @@ from jattn.robot.babbling import babble
 from jattn.robot.robot import Robot
 from jattn.world.scene import Scene
 
-SCHEMA = "jattn.babble/1"
-
 
 def run(config: Config, gui: bool = False, progress: Progress = no_progress
         ) -> tuple[dict[str, np.ndarray], dict]:

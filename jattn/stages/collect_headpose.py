@@ -41,8 +41,6 @@ from jattn.episodes.session import visit
 from jattn.world import subjects as behaviour
 from jattn.world import sway
 
-SCHEMA = "jattn.headpose/3"  # 3: latencies, not delays, per subject; per-episode toy records and head turns
-
 
 def run(config: Config, reach_model: Artifact, only: list[str] | None = None, gui: bool = False,
         jobs: int | None = None, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:

@@ -1,11 +1,12 @@
-"""``compare-learners``: the active, the passive and the reinforcement learner on one world per seed
-(Fig. 8), in both settings, with the control that says where the gain comes from.
+"""``compare-learners``: every learner of the race's registry (``race/registry``: the active, the
+passive and the reinforcement learner) on one course per seed (Fig. 8), in both settings, with the
+control that says where the gain comes from.
 
-Per seed, one statistical world (``episodes/learner_world``, built by ``evaluation/learner_race``):
-its own caregivers drawn from the population (``learners.people``), toys, tracker models and
-test for all three learners, each with the parameters of ``learners.*`` (the default config holds
-``tune-learners``' winners). Seeds run in parallel processes (``--jobs``); each seed's draws are
-its own, so the artifact does not depend on the number of processes.
+Per seed, one course (``race/course``): its own caregivers drawn from the population
+(``learners.people``), toys, tracker models and test for all the learners, each with the
+parameters of ``learners.*`` (the default config holds ``tune-learners``' winners). Seeds run in
+parallel processes (``--jobs``); each seed's draws are its own, so the artifact does not depend
+on the number of processes.
 
 - **Active** (the paper): Nico points (``episodes/robot_led``, statistical tracking), one
   (head pose 2 s after the arm stops, recorded toy position) sample per point, the subjects in
@@ -41,47 +42,47 @@ from joblib import Parallel, delayed
 from jattn.artifacts import Artifact
 from jattn.config import Config
 from jattn.core.progress import Progress, no_progress
-from jattn.evaluation import learner_race as race
-from jattn.evaluation.experience import (
-    BASELINES,
-    CONTROLS,
-    LEARNERS,
-    SETTINGS,
-    area_under_curve,
-    curves_of,
-    experience,
-)
 from jattn.evaluation.intervals import crossings, factor_summary, level_summary, t_interval
-
-SCHEMA = "jattn.learners/2"
+from jattn.race import course as courses
+from jattn.race import registry
+from jattn.race.control import CONTROLS, control_curves
+from jattn.race.course import SETTINGS
+from jattn.race.engine import event_s, race
+from jattn.race.experience import area_under_curve, checkpoints_key, experience
+from jattn.race.learner import FRAMES
 
 
 def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> dict:
     """Every curve of one seed, and the seconds each learner took."""
-    chosen, seconds = race.parameters(config), {}
     started = time.perf_counter()
-    world = race.build_world(config, seed, reach_model)
-    seconds["world"] = time.perf_counter() - started
-    out: dict = {"point_s": world.point_s}
-    for learner in LEARNERS:
+    course = courses.build(config, seed, reach_model)
+    built_s = time.perf_counter() - started
+    curves, seconds = race_course(config, course)
+    return {"curves": curves, "seconds": {"world": built_s, **seconds}}
+
+
+def race_course(config: Config, course: courses.Course) -> tuple[dict, dict[str, float]]:
+    """Every learner of the registry on ``course``, in each of its conditions and settings, and the
+    2x2 control: the seed's curves, and the seconds each took."""
+    chosen, seconds = registry.chosen(config), {}
+    out: dict = {"point_s": course.point_s}
+    for item, run in registry.runs():
         started = time.perf_counter()
-        for _, setting in curves_of(learner):
-            if learner == "active":
-                curve = race.active_curve(config, world, chosen.active, setting)
-            elif learner == "rl":
-                curve, events = race.reinforcement_curve(config, world, chosen.reinforcement, setting)
-                out[f"rl_events_{setting}"] = events
-            else:
-                layout = "moving" if learner == "passive" else "fixed"
-                curve = race.passive_curve(config, world, chosen.passive, layout, setting)
-            out[f"accuracy_{learner}_{setting}"] = curve
-        seconds[learner] = time.perf_counter() - started
+        for setting in run.settings:
+            curve = race(item, config, course, chosen[item.name], setting, run)
+            out[f"accuracy_{run.key}_{setting}"] = curve.accuracy
+            if item.unit == FRAMES:  # its events are those her stream began, not its steps
+                out[f"{run.key}_events_{setting}"] = curve.events
+        seconds[run.key] = time.perf_counter() - started
     started = time.perf_counter()
-    for name, curve in race.control_curves(config, world, chosen, out["accuracy_active_mixed"]).items():
+    for name, curve in control_curves(config, course, chosen, out["accuracy_active_mixed"]).items():
         out[f"control_{name}"] = curve
     seconds["control"] = time.perf_counter() - started
-    out["gaze_event_s"] = race.event_s(out["rl_events_mixed"], race.checkpoints(config, "rl", "mixed"))
-    return {"curves": out, "seconds": seconds}
+    # Her mean gaze-event length, from the 10 Hz learner's stream: a passive event lasts as long.
+    frames = next(item for item in registry.LEARNERS if item.unit == FRAMES)
+    out["gaze_event_s"] = event_s(out[f"{frames.artifact_key}_events_mixed"],
+                                  registry.checkpoints(config, frames, "mixed"))
+    return out, seconds
 
 
 def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress: Progress = no_progress
@@ -95,9 +96,10 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
         results.append(result)
         progress(len(results), len(settings.seeds))
     arrays: dict[str, np.ndarray] = {"seeds": np.array(settings.seeds)}
-    for learner in ("active", "passive", "rl"):
+    for item in registry.LEARNERS:
         for setting in SETTINGS:
-            arrays[f"checkpoints_{learner}_{setting}"] = np.array(race.checkpoints(config, learner, setting))
+            arrays[f"checkpoints_{item.artifact_key}_{setting}"] = np.array(registry.checkpoints(config, item,
+                                                                                                 setting))
     for key in results[0]["curves"]:
         arrays[key] = np.array([result["curves"][key] for result in results])  # seeds first
     metrics = _metrics(arrays, settings.levels, len(config.world.toys), config.babble.samples)
@@ -120,24 +122,25 @@ def _metrics(arrays: dict[str, np.ndarray], levels: tuple[float, ...], toys: int
                      "babbling_samples": babbling_samples,
                      "point_s_mean": float(arrays["point_s"].mean()),
                      "gaze_event_s_mean": float(arrays["gaze_event_s"].mean())}
-    for learner in LEARNERS:
-        for _, setting in curves_of(learner):
-            name, curves = f"{learner}_{setting}", arrays[f"accuracy_{learner}_{setting}"]
-            key = "passive" if learner == "passive_fixed" else learner
-            steps = arrays[f"checkpoints_{key}_{setting}"]
+    for _, run in registry.runs():
+        for setting in run.settings:
+            name, curves = f"{run.key}_{setting}", arrays[f"accuracy_{run.key}_{setting}"]
+            steps = arrays[f"checkpoints_{checkpoints_key(run.key)}_{setting}"]
             metrics[f"final_accuracy_{name}"] = _interval(curves[:, -1])
             metrics[f"auc_{name}"] = float(area_under_curve(steps, curves).mean())
-            metrics[f"budget_{name}"] = int(arrays[f"checkpoints_{key}_{setting}"][-1])
+            metrics[f"budget_{name}"] = int(steps[-1])
             for level in levels:
                 for unit in ("events", "time"):
                     metrics[f"{unit}_to_{round(100 * level)}_{name}"] = level_summary(
-                        experience(arrays, learner, setting, unit), curves, level)
+                        experience(arrays, run.key, setting, unit), curves, level)
+    reference = registry.entry(registry.REFERENCE).artifact_key
+    baselines = [run.key for item, run in registry.runs() if run.baseline and item.name != registry.REFERENCE]
     for setting in ("same", "mixed"):
         for level in levels:
             for unit in ("events", "time"):
-                active = crossings(experience(arrays, "active", setting, unit),
-                                   arrays[f"accuracy_active_{setting}"], level)
-                for baseline in BASELINES:
+                active = crossings(experience(arrays, reference, setting, unit),
+                                   arrays[f"accuracy_{reference}_{setting}"], level)
+                for baseline in baselines:
                     axis = experience(arrays, baseline, setting, unit)
                     found = crossings(axis, arrays[f"accuracy_{baseline}_{setting}"], level)
                     metrics[f"factor_{unit}_{round(100 * level)}_{baseline}_{setting}"] = factor_summary(
@@ -147,5 +150,5 @@ def _metrics(arrays: dict[str, np.ndarray], levels: tuple[float, ...], toys: int
         metrics[f"control_final_accuracy_{name}"] = _interval(curves[:, -1])
         for level in levels:
             metrics[f"control_samples_to_{round(100 * level)}_{name}"] = level_summary(
-                arrays["checkpoints_active_mixed"], curves, level)
+                arrays[f"checkpoints_{reference}_mixed"], curves, level)
     return metrics

@@ -29,6 +29,7 @@ from jattn.core.errors import InputError
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
 from jattn.core.seeding import generator
+from jattn.core.streams import evaluate_repeat
 from jattn.evaluation import closed_loop
 from jattn.evaluation.bayes import bayes_accuracy
 from jattn.evaluation.intervals import percentile_interval, wilson_interval
@@ -36,7 +37,6 @@ from jattn.evaluation.peers import PEERS, fit_peer
 from jattn.evaluation.protocols import check_sizes, same_subject_split
 from jattn.learning.attention import networks_from_arrays, predict_toy, train_on
 
-SCHEMA = "jattn.evaluation/2"  # 2: the closed loop read by the mixed network too
 METHODS = ("rbfn", *PEERS)
 PROTOCOLS = ("same_subject", "cross_subject", "mixed")
 SUMMARY = ("same_subject_accuracy", "cross_subject_accuracy", "mixed_accuracy", "same_subject_accuracy_bayes",
@@ -150,7 +150,7 @@ def _repeat(config: Config, samples: Samples, r: int) -> dict[str, np.ndarray]:
         scores[f"cross_subject{scored}"] = np.full((methods, subjects, subjects), np.nan)
         scores[f"mixed{scored}"] = np.zeros(methods)
     own = [samples.own_rows(k) for k in range(subjects)]
-    rng = generator(config.run.seed, f"evaluate/repeat-{r}")
+    rng = evaluate_repeat(config.run.seed, r)
     for k in range(subjects):
         train, test = same_subject_split(samples, k, settings.same_subject_train,
                                          settings.same_subject_test, rng)

@@ -34,8 +34,6 @@ from jattn.robot.robot import Arm, Robot
 from jattn.world.scene import Scene
 from jattn.world.subjects import observed_toy
 
-SCHEMA = "jattn.pointing/1"
-
 
 @dataclass
 class _Record:

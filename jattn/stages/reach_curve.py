@@ -22,6 +22,7 @@ from joblib import Parallel, delayed
 from jattn.config import Config
 from jattn.core.progress import Progress, no_progress
 from jattn.core.seeding import generator
+from jattn.core.streams import reach_curve_seed
 from jattn.evaluation.arm_poses import random_poses
 from jattn.learning import model_selection
 from jattn.learning.forward_model import EvidenceRBFNet, ForwardModel, Scaling
@@ -30,7 +31,6 @@ from jattn.robot.robot import Arm, Robot
 from jattn.world.nico.model import arm_joints
 from jattn.world.scene import Scene
 
-SCHEMA = "jattn.reach_curve/1"
 ERRORS = ("fk_error_mm_median", "reach_error_mm_median", "reach_error_mm_median_open_loop")
 
 
@@ -69,9 +69,9 @@ def _seed_row(config: Config, budgets: np.ndarray, seed_index: int, fresh: tuple
     lower, upper = babble_ranges_rad(config.babble, arm_joints(config.world.arm))
     seed = config.run.seed + 1000 + seed_index
     data = _babble(config, int(budgets[-1]), seed)
-    rng = generator(config.run.seed, f"reach-curve/seed-{seed_index}")
+    rng, camera_seed = reach_curve_seed(config.run.seed, seed_index)
     row = {key: np.zeros(len(budgets)) for key in ERRORS}
-    with Scene(config.world, camera_seed=(config.run.seed, f"reach-curve/seed-{seed_index}")) as scene:
+    with Scene(config.world, camera_seed=camera_seed) as scene:
         robot = Robot(scene, config)
         for column, budget in enumerate(budgets):
             angles, hands = np.array(data.joint_angles[:budget]), np.array(data.hand_seen_m[:budget])

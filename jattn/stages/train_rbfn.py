@@ -21,8 +21,6 @@ from jattn.core.progress import Progress, no_progress
 from jattn.core.seeding import generator
 from jattn.learning.attention import Selection, predict_toy, train_on
 
-SCHEMA = "jattn.rbfn/1"
-
 
 def run(config: Config, headpose: Artifact,
         progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:

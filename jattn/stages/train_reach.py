@@ -24,8 +24,6 @@ from jattn.robot.robot import Robot
 from jattn.world.nico.model import ELBOW_FLEXION, arm_joints
 from jattn.world.scene import Scene
 
-SCHEMA = "jattn.reach_model/1"
-
 
 def run(config: Config, babble: Artifact,
         progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:

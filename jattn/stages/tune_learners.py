@@ -12,7 +12,7 @@ same chance to prepare. Every learner gets the same search:
   on the world and test ``compare-learners`` builds for a seed, in the mixed setting, at the
   comparison's own checkpoints and budgets;
 - by one objective, the one the report gives beside the levels: the area under the learning
-  curve over log experience (``evaluation/experience.area_under_curve``: the mean accuracy over
+  curve over log experience (``race/experience.area_under_curve``: the mean accuracy over
   log10 of experience), averaged over the seeds.
 
 A winner within ``EDGE`` of a range's end (in the range's own scale) is flagged: the range should
@@ -38,11 +38,12 @@ from jattn.artifacts import Artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
-from jattn.evaluation import learner_race as race
-from jattn.evaluation.experience import area_under_curve
+from jattn.race import course as courses
+from jattn.race import registry
+from jattn.race.course import Course
+from jattn.race.engine import race
+from jattn.race.experience import area_under_curve
 
-SCHEMA = "jattn.learners_tuning/2"
-LEARNERS = ("active", "passive", "reinforcement")
 EDGE = 0.05  # a winner this close to a range's end (share of the range, in its scale) is flagged
 # Per learner: parameter -> (scale, low, high). Every one is "not in the source" in its module.
 SPACE: dict[str, dict[str, tuple[str, float, float]]] = {
@@ -52,6 +53,8 @@ SPACE: dict[str, dict[str, tuple[str, float, float]]] = {
     "reinforcement": {"learning_rate": ("log", 0.01, 1.0), "rate_decay_visits": ("log", 30.0, 3e4),
                       "temperature": ("log", 0.01, 1.0), "discount": ("linear", 0.3, 0.97)},
 }
+# The learners searched: every learner of the race's registry (a test checks each has a space).
+LEARNERS = tuple(SPACE)
 
 
 def design_size(learner: str, per_dimension: int) -> int:
@@ -91,15 +94,12 @@ def on_edge(learner: str, setting: dict[str, float]) -> list[str]:
     return flagged
 
 
-def curve(learner: str, config: Config, world: race.World, setting: dict) -> list[float]:
+def curve(learner: str, config: Config, course: Course, setting: dict) -> list[float]:
     """The learner's mixed-setting accuracy at each of its checkpoints with ``setting`` over its
-    defaults."""
-    chosen = race.make(learner, setting, config, f"tuning candidate {setting}")
-    if learner == "active":
-        return race.active_curve(config, world, chosen, "mixed")
-    if learner == "passive":
-        return race.passive_curve(config, world, chosen, "moving", "mixed")
-    return race.reinforcement_curve(config, world, chosen, "mixed")[0]
+    defaults, in its first condition (the passive learner's: toys placed anew)."""
+    item = registry.entry(learner)
+    chosen = registry.parameters(item, setting, config, f"tuning candidate {setting}")
+    return race(item, config, course, chosen, "mixed").accuracy
 
 
 def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress: Progress = no_progress
@@ -119,14 +119,14 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
         done += 1
         progress(done, len(settings.seeds) + len(tasks))
 
-    worlds = {}
+    built = {}
     for seed in settings.seeds:
-        worlds[seed] = race.build_world(config, seed, reach_model)
+        built[seed] = courses.build(config, seed, reach_model)
         tick()
     results = []  # joblib runs one job in this process
     jobs = jobs or min(2, os.cpu_count() or 1)  # the same artifact whatever the number
     for result in Parallel(n_jobs=jobs, return_as="generator")(
-            delayed(curve)(name, config, worlds[seed], drawn[name][index]) for name, index, seed in tasks):
+            delayed(curve)(name, config, built[seed], drawn[name][index]) for name, index, seed in tasks):
         results.append(result)
         tick()
     found = dict(zip(tasks, results, strict=True))
@@ -137,7 +137,7 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
                      "objective": "area under the learning curve over log experience (mean accuracy over "
                                   "log10 of experience), averaged over the seeds"}
     for name in LEARNERS:
-        steps = race.checkpoints(config, {"reinforcement": "rl"}.get(name, name), "mixed")
+        steps = registry.checkpoints(config, registry.entry(name), "mixed")
         curves = np.array([[found[name, index, seed] for seed in settings.seeds]
                            for index in range(len(drawn[name]))])  # (candidates, seeds, checkpoints)
         scores = area_under_curve(steps, curves).mean(axis=1)

@@ -12,7 +12,9 @@ import numpy as np
 import yaml
 
 from jattn.artifacts import atomic_write_bytes, git_state, read_header
-from jattn.sweep.runner import RUNS, Outcome
+from jattn.core.paths import run_folder
+from jattn.evaluation.intervals import t_interval
+from jattn.sweep.runner import Outcome
 from jattn.sweep.spec import Sweep
 
 
@@ -53,38 +55,35 @@ def unknown_metrics(sweep: Sweep, outcomes: list[Outcome]) -> str:
     if not problems:
         return ""
     return (f"{sweep.source}: metrics: " + "; ".join(problems)
-            + f"; results written to {RUNS / sweep.name} without them: fix metrics:")
+            + f"; results written to {run_folder(sweep.name)} without them: fix metrics:")
 
 
 def _header(sweep: Sweep, outcome: Outcome, artifact: str, cache: dict[str, dict]) -> dict:
     """The ``metrics`` of a point's ``<artifact>.yaml`` ({} if it has none), read once per ``cache``."""
     if artifact not in cache:
-        header = read_header(RUNS / sweep.name / outcome.point.name, artifact)
+        header = read_header(run_folder(sweep.name) / outcome.point.name, artifact)
         metrics = header.get("metrics") if isinstance(header, dict) else None
         cache[artifact] = metrics if isinstance(metrics, dict) else {}
     return cache[artifact]
 
 
 def interval(values: list[float]) -> dict[str, float | int | None]:
-    """Mean and 95% t-interval of the mean over seeds, with their sd, min and max (n, and no
-    interval below two)."""
-    from scipy.stats import t
-
+    """Mean and 95% t-interval of the mean over seeds (``t_interval``), with their sd, min and max
+    (n, and no interval below two)."""
     data = np.array([v for v in values if v is not None], dtype=float)
     if not len(data):
         return {"n": 0, "mean": None, "ci_low": None, "ci_high": None, "sd": None, "min": None, "max": None}
-    mean, spread = float(data.mean()), {"min": float(data.min()), "max": float(data.max())}
-    if len(data) < 2:
+    mean, low, high = (float(end) for end in t_interval(data))
+    spread = {"min": float(data.min()), "max": float(data.max())}
+    if len(data) < 2:  # sweep.yaml writes no interval for one seed (t_interval's is the mean itself)
         return {"n": 1, "mean": mean, "ci_low": None, "ci_high": None, "sd": None, **spread}
-    sd = float(data.std(ddof=1))
-    half = float(t.ppf(0.975, len(data) - 1) * sd / np.sqrt(len(data)))
-    return {"n": int(len(data)), "mean": mean, "ci_low": mean - half, "ci_high": mean + half, "sd": sd,
+    return {"n": int(len(data)), "mean": mean, "ci_low": low, "ci_high": high, "sd": float(data.std(ddof=1)),
             **spread}
 
 
 def write_results(sweep: Sweep, outcomes: list[Outcome], wall_s: float) -> list[Path]:
     """Write sweep.csv, sweep.yaml and the per-axis figures; their paths."""
-    folder = RUNS / sweep.name
+    folder = run_folder(sweep.name)
     rows = [(outcome, metric_values(sweep, outcome)) for outcome in outcomes]
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")

@@ -25,15 +25,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from jattn.artifacts import atomic_write_bytes, commit_files, link_artifact, link_file, load_artifact
+from jattn.artifacts import atomic_write_bytes, commit_files, link_artifact, link_file
 from jattn.config import Config
 from jattn.core.errors import InputError
+from jattn.core.paths import runs
 from jattn.core.progress import Progress, no_progress
 from jattn.execution import run_stage
 from jattn.registry import Stage, producer, stage
 from jattn.sweep.spec import Point, Sweep
-
-RUNS = Path("runs")
 
 
 @dataclass
@@ -202,7 +201,7 @@ def _run_remote(command: str, config: Config, inputs: dict[str, bytes]) -> tuple
 
 
 def _inputs(item: Stage) -> list[str]:
-    return [f"{inp.artifact}.{ext}" for inp in item.inputs for ext in ("npz", "yaml")]
+    return [f"{inp.kind.name}.{ext}" for inp in item.inputs for ext in ("npz", "yaml")]
 
 
 def _outputs(item: Stage) -> list[str]:
@@ -224,8 +223,8 @@ def _key(item: Stage, config: Config, upstream: dict[str, str] | None = None,
     sections = config.section(*item.sections, *(name for f in item.figures for name in f.sections))
     if "run" in sections:
         sections["run"] = {k: v for k, v in dict(sections["run"]).items() if k != "name"}
-    inputs = {inp.artifact: "absent" if inp.artifact in absent else
-              upstream.get(producer(inp.artifact).command) or _key(producer(inp.artifact), config, upstream)
+    inputs = {inp.kind.name: "absent" if inp.kind.name in absent else
+              upstream.get(inp.kind.writer) or _key(producer(inp.kind), config, upstream)
               for inp in item.inputs}
     text = json.dumps({"stage": item.command, "sections": sections, "inputs": inputs},
                       sort_keys=True, default=str)
@@ -238,22 +237,22 @@ def _outside_inputs(item: Stage, point: Point, sweep: Sweep,
     this point's config: (the optional ones it does not hold, the error if one is stale or missing)."""
     absent = set()
     for inp in item.inputs:
-        writer = producer(inp.artifact)
+        writer = producer(inp.kind)
         if writer.command in sweep.stages:
             continue
         if _holds(writer, point, sweep.name, _key(writer, point.config, upstream)):
             continue
-        if not inp.required and not (_dir(sweep.name, point) / f"{inp.artifact}.npz").exists():
-            absent.add(inp.artifact)
+        if not inp.required and not (_dir(sweep.name, point) / f"{inp.kind.name}.npz").exists():
+            absent.add(inp.kind.name)
             continue
-        return frozenset(), (f"{inp.artifact}.npz is not {writer.command}'s output for this point's config "
+        return frozenset(), (f"{inp.kind.name}.npz is not {writer.command}'s output for this point's config "
                              "(missing, made with other config sections, or not by a sweep); add "
                              f"{writer.command} to the sweep's stages")
     return frozenset(absent), ""
 
 
 def _dir(sweep: str, point: Point) -> Path:
-    return RUNS / sweep / point.name
+    return runs() / sweep / point.name
 
 
 def _key_file(sweep: str, point: Point, command: str) -> Path:
@@ -271,9 +270,9 @@ def _holds(item: Stage, point: Point, sweep: str, key: str) -> bool:
     marker = _key_file(sweep, point, item.command)
     if not marker.is_file() or marker.read_text().strip() != key:
         return False
-    if item.artifact:
+    if item.kind:
         try:
-            load_artifact(_dir(sweep, point), item.artifact, item.load().SCHEMA)
+            item.kind.load(_dir(sweep, point))
         except InputError:
             return False
     return True

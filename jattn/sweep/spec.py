@@ -44,6 +44,8 @@ import yaml
 
 from jattn.config import RUN_NAME, Config, load_config
 from jattn.core.errors import InputError
+from jattn.core.paths import default_config
+from jattn.core.yaml_file import Wording, read_yaml
 from jattn.registry import STAGES, stage
 
 KEYS = {"name", "config", "design", "set", "axes", "seeds", "stages", "metrics"}
@@ -53,7 +55,6 @@ DEFAULT_STAGES = ("babble", "train-reach", "point", "collect-headpose", "train-r
 DEFAULT_METRICS = ("evaluation.same_subject_accuracy", "evaluation.cross_subject_accuracy",
                    "evaluation.mixed_accuracy", "evaluation.closed_loop_success_rate",
                    "evaluation.closed_loop_success_rate_mixed_network")
-DEFAULT_CONFIG = Path("configs/default.yaml")
 MAX_POINTS = 10_000  # a sweep's points (axis values x seeds), counted before any config is loaded
 _LABEL = re.compile(r"[A-Za-z0-9._-]+")
 _NAME = re.compile(r"[A-Za-z0-9_-][A-Za-z0-9._-]*")  # a named axis, a sweep: a plain folder name
@@ -132,7 +133,7 @@ def load_sweep(path: Path | None, config: Path | None, seeds: tuple[int, ...] | 
     that config), else the file's ``config:``, else ``configs/default.yaml``; a file's
     ``config:`` is checked either way."""
     spec: dict[str, Any] = {}
-    base = config if config is not None else DEFAULT_CONFIG
+    base = config if config is not None else default_config()
     where = str(path) if path is not None else "the sweep"
     if path is not None:
         spec = _read(path)
@@ -377,19 +378,8 @@ def _yaml(value: Any) -> str:
 
 
 def _read(path: Path) -> dict[str, Any]:
-    if path.is_dir():
-        raise InputError(f"{path} is a folder; {SWEEP_FILE}")
-    try:
-        spec = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such sweep file; {SWEEP_FILE}") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not a UTF-8 text file; {SWEEP_FILE}") from None
-    except OSError as exc:
-        reason = exc.strerror or type(exc).__name__
-        raise InputError(f"{path}: cannot read it ({reason}); {SWEEP_FILE}") from None
-    except yaml.YAMLError as exc:
-        raise InputError(f"{path} is not valid YAML ({str(exc).splitlines()[0]})") from None
+    # Wording's defaults are the sweep's words (a folder, not UTF-8, unreadable, not valid YAML...).
+    spec = read_yaml(path, Wording(hint=SWEEP_FILE, missing="{path}: no such sweep file; {hint}"))
     if not isinstance(spec, dict):
         raise InputError(f"{path}: a sweep file is a mapping ({', '.join(sorted(KEYS))})")
     unknown = sorted(set(spec) - KEYS, key=str)

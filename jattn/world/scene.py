@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from jattn.config import WorldConfig
-from jattn.core.seeding import generator
+from jattn.core.streams import camera_exposure
 from jattn.core.timing import FRAME_S
 from jattn.world import sensor
 from jattn.world.bullet import connect, disconnect
@@ -253,8 +253,7 @@ class Scene:
         if self.camera_seed is None:
             raise ValueError("world.camera.noise is on: this Scene needs a camera_seed to expose Nico's eyes")
         if self._exposures is None or self._exposures[0] != self.frames:
-            seed, purpose = self.camera_seed
-            self._exposures = (self.frames, generator(seed, f"{purpose}/camera/{self.frames}"))
+            self._exposures = (self.frames, camera_exposure(self.camera_seed, self.frames))
         return self._exposures[1]
 
     def observer_image(self, eye_robot: tuple[float, ...], target_robot: tuple[float, ...],

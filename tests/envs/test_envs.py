@@ -10,12 +10,15 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import jattn.envs  # noqa: F401  (registers the environments)
+from jattn.artifacts.kinds import REACH_MODEL
 from jattn.config import load_config
-from jattn.core.seeding import generator
+from jattn.core.streams import ActiveStreams, RaceStreams
 from jattn.envs.gaze_following import GazeFollowingEnv
 from jattn.envs.point_and_read import PointAndReadEnv
-from jattn.evaluation import learner_race
 from jattn.learning.reinforcement import LOOKING_AT_HER, GazeFollowingAgent
+from jattn.race import registry
+from jattn.race.engine import race
+from jattn.race.learners.reinforcement import range_directions
 from tests.conftest import CI_CONFIG
 
 # The race's world at its smallest: one caregiver drawn, few calibration frames, few points.
@@ -122,14 +125,14 @@ def test_her_true_target_is_in_info_and_never_in_the_observation(run_dir):
 def test_the_race_s_reinforcement_learner_through_the_env_gives_compare_learners_curve(run_dir):
     config = load_config(CI_CONFIG, overrides=list(SMALL))
     env = GazeFollowingEnv(config, reach_model=run_dir)
-    seed, params = 0, learner_race.parameters(config).reinforcement
+    seed, params = 0, registry.chosen(config)["reinforcement"]
     env.reset(seed=seed)
-    world = env.world
-    expected, _ = learner_race.reinforcement_curve(config, world, params, "mixed")
+    world = env.course
+    expected = race(registry.entry("reinforcement"), config, world, params, "mixed").accuracy
     group = list(range(len(world.people.subjects)))
     agent = GazeFollowingAgent(params, world.people.toy_directions(),
-                               generator(seed, f"compare-learners/rl-mixed-{group[0]}/agent"),
-                               pose_range_directions=learner_race.range_directions(world.people, group))
+                               RaceStreams(seed).reinforcement_agent("mixed", group[0]),
+                               pose_range_directions=range_directions(world.people, group))
     curve, steps = [], 0
     observation, _ = env.reset(seed=seed)
     for checkpoint in config.learners.reinforcement_checkpoints:
@@ -147,8 +150,8 @@ def test_the_race_s_reinforcement_learner_through_the_env_gives_compare_learners
             agent.learn(state, action, reward, next_state, next_action)
             action = next_action
             steps += 1
-        named = agent.name_toys(learner_race._test_poses(world, group))
-        curve.append(learner_race._score(world, [named], [group]))
+        named = agent.name_toys(world.test_poses_of(group))
+        curve.append(world.score([named], [group]))
     assert curve == expected
     assert steps > config.learners.rl_session_steps, "the test must cross a session"
 
@@ -160,24 +163,23 @@ def _state(agent, observation):
 
 
 def test_uniform_choice_through_point_and_read_gives_jattn_active_s_samples(run_dir):
-    from jattn.artifacts import load_artifact
-    from jattn.episodes.learner_world import visit_people
+    from jattn.episodes.visits import visit_people
     from jattn.learning.toy_choice import collect
     from jattn.stages import active
-    from jattn.stages.train_reach import SCHEMA
 
     overrides = ["active.policies=[uniform]", "active.budget=4", "active.checkpoints=[2, 4]",
                  "collect.calibration_frames=40"]
     config = load_config(CI_CONFIG, overrides=overrides)
-    reach_model = load_artifact(run_dir, "reach_model", SCHEMA).arrays
+    reach_model = REACH_MODEL.load(run_dir).arrays
     seed, expected = 0, []
 
     def visit(robot, audience, table, index, tracker):
         run, _ = active._collect(config, seed, "uniform", robot, audience, table, index, tracker)
         expected.append((run.network.head_poses, run.network.targets_m))
 
-    visit_people(config, list(config.caregiver.subjects.values()), generator(seed, "active/calibration"),
-                 reach_model, visit, (seed, "active"))
+    streams = ActiveStreams(seed)
+    visit_people(config, list(config.caregiver.subjects.values()), streams.calibration(), reach_model, visit,
+                 streams.camera)
     env = PointAndReadEnv(config, reach_model=run_dir)
     for index, (poses, targets_m) in enumerate(expected):
         env.reset(seed=seed) if index == 0 else env.reset()
@@ -188,7 +190,7 @@ def test_uniform_choice_through_point_and_read_gives_jattn_active_s_samples(run_
             return pose, observation["toy_m"]
 
         got = collect(point, "uniform", "estimate", config.active.budget, config.collect.choice,
-                      env.visits.table.perceived_m, generator(seed, f"active/choice/uniform/{index}"),
+                      env.visits.table.perceived_m, streams.choice("uniform", index),
                       through_budget=True)
         np.testing.assert_array_equal(got.network.head_poses, poses)
         np.testing.assert_array_equal(got.network.targets_m, targets_m)

@@ -2,16 +2,14 @@ import numpy as np
 import pytest
 from scipy.stats import binom
 
+from jattn.learning.gaze_session import Habituation, Interaction, SyntheticCaregiver, run
 from jattn.learning.reinforcement import (
     LOOK_AT_HER,
     LOOKING_AT_HER,
     STAY,
     TOY_ACTION_OFFSET,
     GazeFollowingAgent,
-    Habituation,
     ReinforcementParameters,
-    SyntheticCaregiver,
-    run,
 )
 
 HEAD = np.array([0.02, -0.22, 1.05])
@@ -209,8 +207,6 @@ def test_the_step_decays_with_the_visits_of_its_pair():
 
 
 def test_an_interaction_split_in_parts_is_the_interaction_in_one_go():
-    from jattn.learning.reinforcement import Interaction
-
     tables = []
     for parts in ([700], [100, 250, 350]):
         agent = _agent(3)

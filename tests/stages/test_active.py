@@ -4,9 +4,9 @@ import shutil
 
 import numpy as np
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import ACTIVE, HEADPOSE
 from jattn.cli import main
-from jattn.stages import active, collect_headpose
+from jattn.stages import active
 from tests.stages.conftest import CI
 
 
@@ -14,7 +14,7 @@ def test_the_policies_are_scored_on_the_same_trials_and_the_stop_is_recorded(own
     # Nico's statistical tracker calibrated on 50 frames per caregiver (the ci run's: 200): the
     # policies, their scoring and the stop are tested here, not the tracker.
     assert main(["active", *CI, "--set", "collect.calibration_frames=50"]) == 0
-    result = load_artifact(own_run, "active", active.SCHEMA)
+    result = ACTIVE.load(own_run)
     arrays, metrics = result.arrays, result.metrics
     # configs/ci.yaml: seed 0, uniform and margin, 12 points per caregiver, checkpoints 6 and 12.
     assert arrays["same_uniform"].shape == (1, 5, 2) and arrays["mixed_margin"].shape == (1, 2)
@@ -67,7 +67,7 @@ def test_collect_headpose_chooses_toys_and_stops_by_its_estimate(own_run, tmp_pa
                  "--set", "collect.toy_choice=balanced", "--set", "collect.stop=estimate",
                  "--set", "collect.choice.min_samples=6", "--set", "collect.choice.patience=2",
                  "--set", "collect.mixed_test_samples=2"]) == 0
-    result = load_artifact(chosen, "headpose", collect_headpose.SCHEMA)
+    result = HEADPOSE.load(chosen)
     record = result.metrics["toy_choice"]
     assert record["policy"] == "balanced" and record["stop"] == "estimate"
     assert list(record["subjects"]) == ["M", "P"]

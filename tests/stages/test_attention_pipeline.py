@@ -5,21 +5,21 @@ import shutil
 import numpy as np
 import pytest
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import EVALUATION, HEADPOSE, RBFN, REACH_MODEL
 from jattn.artifacts.rbfn import MIXED, training_rows
 from jattn.cli import main
 from jattn.config import load_config
 from jattn.evaluation import closed_loop
 from jattn.learning.attention import networks_from_arrays
 from jattn.learning.rbfn import RBFNetworkRegressor
-from jattn.stages import collect_headpose, evaluate, train_rbfn, train_reach
+from jattn.stages import evaluate
 from tests.conftest import CI_CONFIG
 from tests.stages.conftest import CI
 
 
 def test_rbfn_artifact_holds_a_network_per_subject_and_the_mixed_one(run_dir):
-    rbfn = load_artifact(run_dir, "rbfn", train_rbfn.SCHEMA)
-    headpose = load_artifact(run_dir, "headpose", collect_headpose.SCHEMA).arrays
+    rbfn = RBFN.load(run_dir)
+    headpose = HEADPOSE.load(run_dir).arrays
     names = [str(n) for n in headpose["subject_names"]]
     assert list(rbfn.arrays["network_name"]) == [*names, MIXED]
     for k, name in enumerate(names):
@@ -34,9 +34,9 @@ def test_rbfn_artifact_holds_a_network_per_subject_and_the_mixed_one(run_dir):
 
 
 def test_evaluation_metrics_agree_with_its_arrays_and_the_report_states_them(run_dir):
-    result = load_artifact(run_dir, "evaluation", evaluate.SCHEMA)
+    result = EVALUATION.load(run_dir)
     arrays, metrics = result.arrays, result.metrics
-    samples = load_artifact(run_dir, "headpose", collect_headpose.SCHEMA).arrays
+    samples = HEADPOSE.load(run_dir).arrays
     assert arrays["accuracy_same_subject"].shape == (2, 4, 5)
     for protocol in evaluate.PROTOCOLS:
         key = f"{protocol}_accuracy"
@@ -111,7 +111,7 @@ def test_closed_loop_succeeds_every_time_with_a_noiseless_caregiver(run_dir):
     can pause long enough half-way for the settle rule to read her there: her behaviour, not
     the tracker's.)"""
     config = load_config(CI_CONFIG)
-    arrays = dict(load_artifact(run_dir, "headpose", collect_headpose.SCHEMA).arrays)
+    arrays = dict(HEADPOSE.load(run_dir).arrays)
     arrays["subject_head_share"] = np.ones_like(arrays["subject_head_share"])
     arrays["subject_head_share_sd"] = np.zeros_like(arrays["subject_head_share_sd"])
     arrays["subject_style"] = np.full_like(arrays["subject_style"], "M")
@@ -127,7 +127,7 @@ def test_closed_loop_succeeds_every_time_with_a_noiseless_caregiver(run_dir):
         everyone.append(poses)
     networks[MIXED] = RBFNetworkRegressor(spread=0.1, goal=1e-5).fit(
         np.concatenate(everyone), np.tile(np.repeat(toys, 8, axis=0), (len(everyone), 1)))
-    model = load_artifact(run_dir, "reach_model", train_reach.SCHEMA).arrays
+    model = REACH_MODEL.load(run_dir).arrays
     trials = closed_loop.run(config, arrays, networks, model, 3)
     assert len(trials) == 15
     assert all(trial.selected == trial.looked_at for trial in trials)

@@ -5,10 +5,12 @@ import shutil
 
 import numpy as np
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts import kinds
 from jattn.cli import main
-from jattn.evaluation.experience import CONTROLS, LEARNERS, curves_of
 from jattn.figures import learners_report
+from jattn.race import registry
+from jattn.race.control import CONTROLS
+from jattn.race.experience import raced
 from jattn.stages import compare_learners, tune_learners
 from tests.stages.conftest import CI
 
@@ -17,18 +19,21 @@ from tests.stages.conftest import CI
 RACE = [*CI, "--set", "collect.calibration_frames=50"]
 
 
+def test_every_learner_of_the_race_is_tuned_by_its_name():
+    assert set(tune_learners.SPACE) == {item.name for item in registry.LEARNERS}
+
+
 def test_every_curve_is_scored_on_the_same_trials_and_processes_do_not_change_bytes(own_run):
     assert main(["compare-learners", *RACE, "--jobs", "1"]) == 0
-    result = load_artifact(own_run, "learners", compare_learners.SCHEMA)
+    result = kinds.LEARNERS.load(own_run)
     arrays, metrics = result.arrays, result.metrics
-    for learner in LEARNERS:
-        for _, setting in curves_of(learner):
-            accuracy = arrays[f"accuracy_{learner}_{setting}"]
-            assert accuracy.shape == (2, 2)  # seeds x checkpoints (configs/ci.yaml)
-            assert np.all((accuracy >= 0) & (accuracy <= 1))
-            # Scores are shares of the same 2 caregivers x 20 test trials.
-            assert np.allclose(accuracy * 40, np.round(accuracy * 40))
-            assert metrics[f"final_accuracy_{learner}_{setting}"]["mean"] == accuracy[:, -1].mean()
+    for learner, setting in raced():
+        accuracy = arrays[f"accuracy_{learner}_{setting}"]
+        assert accuracy.shape == (2, 2)  # seeds x checkpoints (configs/ci.yaml)
+        assert np.all((accuracy >= 0) & (accuracy <= 1))
+        # Scores are shares of the same 2 caregivers x 20 test trials.
+        assert np.allclose(accuracy * 40, np.round(accuracy * 40))
+        assert metrics[f"final_accuracy_{learner}_{setting}"]["mean"] == accuracy[:, -1].mean()
     for name in CONTROLS:
         assert arrays[f"control_{name}"].shape == (2, 2)
     assert metrics["budget_active_mixed"] == 10 and metrics["budget_rl_same"] == 500
@@ -53,7 +58,7 @@ def test_an_unknown_learner_parameter_is_one_line(own_run, capsys):
 
 def test_the_search_scores_every_learner_alike_and_its_defaults_reproduce_the_comparison(own_run):
     assert main(["tune-learners", *RACE, "--jobs", "2"]) == 0
-    tuning = load_artifact(own_run, "learners_tuning", tune_learners.SCHEMA)
+    tuning = kinds.LEARNERS_TUNING.load(own_run)
     metrics = tuning.metrics
     for name in tune_learners.LEARNERS:
         curves = tuning.arrays[f"curves_{name}"]
@@ -75,7 +80,7 @@ def test_the_search_scores_every_learner_alike_and_its_defaults_reproduce_the_co
         shutil.copy(own_run / name, own_run.parent / "on-1000" / name)
     assert main(["compare-learners", *RACE, "--run", "on-1000", "--set", "learners.seeds=[1000]",
                  *[item for setting in defaults for item in ("--set", setting)]]) == 0
-    compared = load_artifact(own_run.parent / "on-1000", "learners", compare_learners.SCHEMA).arrays
+    compared = kinds.LEARNERS.load(own_run.parent / "on-1000").arrays
     assert np.array_equal(compared["accuracy_active_mixed"][0], tuning.arrays["curves_active"][0, 0])
     assert np.array_equal(compared["accuracy_passive_mixed"][0], tuning.arrays["curves_passive"][0, 0])
     assert np.array_equal(compared["accuracy_rl_mixed"][0], tuning.arrays["curves_reinforcement"][0, 0])

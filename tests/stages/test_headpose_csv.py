@@ -6,9 +6,8 @@ import shutil
 import pytest
 import yaml
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import EVALUATION, HEADPOSE, RBFN
 from jattn.cli import main
-from jattn.stages import collect_headpose, evaluate, train_rbfn
 from tests.stages.conftest import CI
 
 
@@ -32,13 +31,13 @@ def test_a_run_exported_and_imported_again_trains_and_scores_the_same_bit_for_bi
                       "delay_estimated_s")
     assert main(["import-headpose", str(csv_path), *CI, "--run", "imported"]) == 0
     imported = own_run.parent / "imported"
-    headpose = load_artifact(imported, "headpose", collect_headpose.SCHEMA)
+    headpose = HEADPOSE.load(imported)
     assert headpose.metrics["source"] == "file" and len(headpose.metrics["source_csv_sha256"]) == 64
     assert main(["train-rbfn", *CI, "--run", "imported"]) == 0
     assert (imported / "rbfn.npz").read_bytes() == (own_run / "rbfn.npz").read_bytes()
     assert main(["evaluate", *CI, "--run", "imported"]) == 0
-    ours = load_artifact(imported, "evaluation", evaluate.SCHEMA).metrics
-    theirs = load_artifact(own_run, "evaluation", evaluate.SCHEMA).metrics
+    ours = EVALUATION.load(imported).metrics
+    theirs = EVALUATION.load(own_run).metrics
     for protocol in ("same_subject", "cross_subject", "mixed"):
         for suffix in ("", "_knn", "_svc", "_logistic", "_ci_low", "_ci_high"):
             assert ours[f"{protocol}_accuracy{suffix}"] == theirs[f"{protocol}_accuracy{suffix}"]
@@ -46,7 +45,7 @@ def test_a_run_exported_and_imported_again_trains_and_scores_the_same_bit_for_bi
     assert ours["closed_loop_trials"] == 0 and len(ours["warnings"]) == 4
     report = (imported / "report.md").read_text()
     assert "head poses from a file" in report and str(csv_path) in report and "skipped" in report
-    assert load_artifact(imported, "rbfn", train_rbfn.SCHEMA)
+    assert RBFN.load(imported)
 
 
 def _bad(exported, tmp_path, edit) -> tuple:
@@ -132,7 +131,7 @@ def test_the_traces_are_every_frame_as_nico_tracked_it(own_run, tmp_path):
     import numpy as np
 
     assert main(["export-headpose", *CI, "--out", str(tmp_path / "hp.csv"), "--traces"]) == 0
-    arrays = load_artifact(own_run, "headpose", collect_headpose.SCHEMA).arrays
+    arrays = HEADPOSE.load(own_run).arrays
     with open(tmp_path / "hp_traces.csv") as handle:
         rows = list(csv.DictReader(handle))
     assert len(rows) == len(arrays["times_s"])

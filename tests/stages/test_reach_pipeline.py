@@ -8,17 +8,17 @@ import pytest
 from matplotlib.image import imread
 
 from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import HEADPOSE, POINTING, REACH_MODEL
 from jattn.artifacts.pointing import FAR, REACHABLE, TOY
 from jattn.cli import main
 from jattn.core.geometry import angles_from_ray_deg
-from jattn.stages import collect_headpose, point, train_reach
 from jattn.world.subjects import observed_toy
 from tests.conftest import CI_CONFIG
 from tests.stages.conftest import CI
 
 
 def test_forward_model_artifact(run_dir):
-    model = load_artifact(run_dir, "reach_model", train_reach.SCHEMA)
+    model = REACH_MODEL.load(run_dir)
     metrics = model.metrics
     assert metrics["model_family"] in {"rbf", "mlp"}
     assert metrics["jacobian_rel_error"] <= 1e-4
@@ -28,7 +28,7 @@ def test_forward_model_artifact(run_dir):
 
 
 def test_pointing_artifact_agrees_with_its_own_geometry(run_dir):
-    result = load_artifact(run_dir, "pointing", point.SCHEMA)
+    result = POINTING.load(run_dir)
     arrays, metrics = result.arrays, result.metrics
     starts = arrays["trajectory_start"]
     assert starts[-1] == len(arrays["trajectory_joint_angles"]) == len(arrays["trajectory_seen"])
@@ -98,7 +98,7 @@ def test_stages_refuse_missing_and_stale_inputs(tmp_path, capsys, monkeypatch):
 
 
 def test_headpose_artifact_and_figures(run_dir):
-    result = load_artifact(run_dir, "headpose", collect_headpose.SCHEMA)
+    result = HEADPOSE.load(run_dir)
     arrays, metrics = result.arrays, result.metrics
     episodes = len(arrays["subject"])
     assert episodes == 5 * 10 + 10  # 10 per subject + the 10-sample mixed test set, 5 subjects
@@ -162,7 +162,7 @@ def test_train_reach_warns_when_babbling_never_stretched_the_arm(tmp_path, capsy
     assert warnings and all(line.startswith("warning: babble.npz is too poor to point from: ")
                             for line in warnings)
     assert any("only 0 of its poses have the elbow near straight" in line for line in warnings)
-    metrics = load_artifact(tmp_path / "runs" / "ci", "reach_model", train_reach.SCHEMA).metrics
+    metrics = REACH_MODEL.load(tmp_path / "runs" / "ci").metrics
     assert metrics["pointing_support"] == "poor" and metrics["extended_samples"] == 0
 
 

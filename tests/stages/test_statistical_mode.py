@@ -6,10 +6,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import EVALUATION, HEADPOSE
 from jattn.cli import main
 from jattn.core.geometry import angle_deg
-from jattn.stages import collect_headpose, evaluate
+from jattn.stages import evaluate
 from tests.conftest import CI_CONFIG, shared_once
 
 STATISTICAL = ["--set", "collect.perception=statistical", "--set", "collect.calibration_frames=300"]
@@ -47,7 +47,7 @@ def both(run_dir, tmp_path_factory):
 
 
 def test_the_statistical_world_is_the_rendered_one_episode_for_episode(both):
-    rendered, statistical = (load_artifact(run, "headpose", collect_headpose.SCHEMA) for run in both)
+    rendered, statistical = (HEADPOSE.load(run) for run in both)
     for key in ("intended_toy", "attended_toy", "toy_position_m", "delay_true_s", "complete_s",
                 "true_head_pose"):
         np.testing.assert_array_equal(rendered.arrays[key], statistical.arrays[key])
@@ -63,7 +63,7 @@ def test_the_statistical_world_is_the_rendered_one_episode_for_episode(both):
 
 
 def test_every_protocol_in_statistical_mode_lies_in_the_rendered_interval(both):
-    rendered, statistical = (load_artifact(run, "evaluation", evaluate.SCHEMA).metrics for run in both)
+    rendered, statistical = (EVALUATION.load(run).metrics for run in both)
     for protocol in evaluate.PROTOCOLS:
         key = f"{protocol}_accuracy"
         assert rendered[f"{key}_ci_low"] <= statistical[key] <= rendered[f"{key}_ci_high"], protocol

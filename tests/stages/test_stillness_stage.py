@@ -4,9 +4,8 @@ import shutil
 
 import numpy as np
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import HEADPOSE
 from jattn.cli import main
-from jattn.stages import collect_headpose
 from tests.stages.conftest import CI
 
 # Nico learns each caregiver's "still" while she sits before her first point: one point each.
@@ -24,7 +23,7 @@ def _collect(run_dir, name, extra):
         for suffix in (".npz", ".yaml"):
             shutil.copy(run_dir / f"{artifact}{suffix}", folder)
     assert main(["collect-headpose", *CI, "--run", name, *SMALL, *extra]) == 0
-    return load_artifact(folder, "headpose", collect_headpose.SCHEMA)
+    return HEADPOSE.load(folder)
 
 
 def test_the_threshold_stays_when_only_the_worlds_delays_change(own_run):

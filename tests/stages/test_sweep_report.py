@@ -2,12 +2,11 @@
 
 import yaml
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import EVALUATION
 from jattn.config import load_config
 from jattn.execution import load_inputs
 from jattn.figures import report, sweep_report
 from jattn.registry import stage
-from jattn.stages import evaluate
 from tests.conftest import CI_CONFIG
 
 
@@ -62,7 +61,7 @@ def test_a_sweep_enters_only_the_report_of_the_run_it_was_swept_around(tmp_path)
 def test_the_protocol_table_gains_the_spread_over_seeds(run_dir, tmp_path):
     config = load_config(CI_CONFIG)
     artifacts = load_inputs(stage("evaluate"), config, run_dir)
-    artifacts["evaluation"] = load_artifact(run_dir, "evaluation", evaluate.SCHEMA)
+    artifacts["evaluation"] = EVALUATION.load(run_dir)
     seeds = {"sweep": {"name": "seeds", "source": "configs/sweeps/seeds.yaml", "base_run": "ci",
                        "seeds": [0, 1, 2, 3, 4]},
              "git": {"commit": "abc1234def", "dirty": True},

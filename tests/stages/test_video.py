@@ -7,13 +7,12 @@ import cv2
 import numpy as np
 import pytest
 
-from jattn.artifacts import load_artifact
+from jattn.artifacts.kinds import HEADPOSE, RBFN, REACH_MODEL
 from jattn.cli import main
 from jattn.config import load_config
 from jattn.core.errors import InputError
 from jattn.figures import video
 from jattn.robot.face import FaceTracker
-from jattn.stages import collect_headpose, train_rbfn, train_reach
 from tests.conftest import CI_CONFIG
 from tests.stages.conftest import CI
 
@@ -29,7 +28,7 @@ def _decode(path) -> list[np.ndarray]:
 
 
 def _headpose(run_dir):
-    return load_artifact(run_dir, "headpose", collect_headpose.SCHEMA)
+    return HEADPOSE.load(run_dir)
 
 
 def _second_subjects_last_episode(arrays) -> int:
@@ -70,8 +69,8 @@ def test_the_closed_loop_trial_follows_the_episode_and_a_film_is_the_same_alone(
     assert len(_decode(out)) > episode_frames + config.evaluate.closed_loop_onset_s * 10
     # Filmed after another caregiver's episode and closed-loop trial, the film is the same:
     # nothing carries over.
-    headpose, reach = _headpose(own_run), load_artifact(own_run, "reach_model", train_reach.SCHEMA)
-    rbfn = load_artifact(own_run, "rbfn", train_rbfn.SCHEMA)
+    headpose, reach = _headpose(own_run), REACH_MODEL.load(own_run)
+    rbfn = RBFN.load(own_run)
     video.film(config, own_run, headpose, reach, rbfn, [j, k], None, False)
     name = str(arrays["subject_names"][arrays["subject"][k]])
     assert (own_run / "videos" / f"{name}_episode{k}.mp4").read_bytes() == out.read_bytes()
@@ -112,7 +111,7 @@ def test_by_default_one_episode_per_caregiver_style_the_one_fig4_shows(run_dir):
 
 def test_runs_that_cannot_be_replayed_are_refused(run_dir):
     config = load_config(CI_CONFIG)
-    headpose, reach = _headpose(run_dir), load_artifact(run_dir, "reach_model", train_reach.SCHEMA)
+    headpose, reach = _headpose(run_dir), REACH_MODEL.load(run_dir)
     modelled = dataclasses.replace(config.collect, perception="statistical")
     statistical = dataclasses.replace(config, collect=modelled)
     with pytest.raises(InputError, match="drawn from a model"):

@@ -16,10 +16,10 @@ import numpy as np
 import pytest
 from threadpoolctl import threadpool_limits
 
-from jattn.artifacts import Artifact, load_artifact
+from jattn.artifacts import Artifact
 from jattn.config import Config, load_config
 from jattn.core.progress import no_progress
-from jattn.registry import STAGES, producer, resolve
+from jattn.registry import STAGES, resolve
 from tests.conftest import CI_CONFIG
 from tests.stages.conftest import run_dir  # noqa: F401  (the shared ci pipeline, read only)
 
@@ -91,8 +91,7 @@ def _run(item, config, pipeline) -> tuple[dict, dict]:
     """The stage's ``run`` on ``pipeline``'s artifacts, in this process (one BLAS thread, as
     ``jattn`` runs it), with its own options at their smallest."""
     module = item.load()
-    inputs = {inp.artifact: load_artifact(pipeline, inp.artifact, producer(inp.artifact).load().SCHEMA)
-              for inp in item.inputs if inp.to_run}
+    inputs = {inp.kind.name: inp.kind.load(pipeline) for inp in item.inputs if inp.to_run}
     parameters = inspect.signature(module.run).parameters
     options = {"jobs": 1} if "jobs" in parameters else {}
     if "only" in parameters:  # one caregiver
@@ -116,7 +115,7 @@ def test_a_stage_reads_only_the_config_sections_it_declares(item, run_dir, tmp_p
     # artifact where it has one, else from this one.
     own = None
     if item.artifact:
-        own = (load_artifact(run_dir, item.artifact, item.load().SCHEMA)
+        own = (item.kind.load(run_dir)
                if (run_dir / f"{item.artifact}.npz").is_file() else Artifact(arrays, {"metrics": metrics}))
     _draws_within(item, run_dir, own, tmp_path)
 
@@ -136,7 +135,7 @@ def _within(command: str, config: "Recording", declared: set[str], again, output
     which do not change the output: ``again(config with them changed)`` is ``same`` as ``output``."""
     undeclared = config.read - declared
     assert undeclared <= set(UNUSED.get(command, {})), (
-        f"{command} reads {sorted(undeclared)}: add them to its sections in jattn/registry.py")
+        f"{command} reads {sorted(undeclared)}: add them to its kind's sections (jattn/artifacts/kinds.py)")
     for section in undeclared:
         perturbed = UNUSED[command][section]
         read = config.keys[section]
@@ -149,8 +148,8 @@ def _within(command: str, config: "Recording", declared: set[str], again, output
 def _draws_within(item, pipeline, own, tmp_path) -> None:
     """Draw the stage's figures into ``tmp_path``, from ``pipeline``'s artifacts and ``own``; each
     reads only the stage's sections and its own."""
-    artifacts = {inp.artifact: load_artifact(pipeline, inp.artifact, producer(inp.artifact).load().SCHEMA)
-                 if (pipeline / f"{inp.artifact}.npz").is_file() else None for inp in item.inputs}
+    artifacts = {inp.kind.name: inp.kind.load(pipeline) if (pipeline / f"{inp.kind.name}.npz").is_file()
+                 else None for inp in item.inputs}
     if item.artifact:
         artifacts[item.artifact] = own
     for k, figure in enumerate(item.figures):

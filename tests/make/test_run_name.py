@@ -1,4 +1,4 @@
-"""make's run folder is the config's run.name, read without PyYAML (jattn/run_name.py)."""
+"""make's run folder is the config's run.name, read without PyYAML (jattn/make/run_name.py)."""
 
 import subprocess
 import sys
@@ -7,15 +7,19 @@ import pytest
 
 from jattn.config import load_config
 from jattn.core.errors import InputError
-from jattn.run_name import Unreadable, run_name
-from jattn.sections import stamp
+from jattn.make.run_name import Unreadable, run_name
+from jattn.make.stamps import stamp
 from tests.conftest import ROOT
 
 DEFAULT = ROOT / "configs" / "default.yaml"
 
 
-@pytest.mark.parametrize("path", sorted((ROOT / "configs").glob("*.yaml")), ids=lambda p: p.name)
+CONFIGS = sorted(path for path in (ROOT / "configs").rglob("*.yaml") if "sweeps" not in path.parts)
+
+
+@pytest.mark.parametrize("path", CONFIGS, ids=lambda p: str(p.relative_to(ROOT)))
 def test_every_shipped_config_reads_as_the_loader_reads_it(path):
+    """Its extends: chain followed as the loader follows it, to the same run.name."""
     assert run_name(path) == load_config(path).run.name
 
 
@@ -75,11 +79,11 @@ def test_what_the_reader_does_not_parse_is_said_not_guessed(tmp_path, text):
 
 def test_the_command_prints_the_name_or_one_error_line(tmp_path):
     ok = subprocess.run(
-        [sys.executable, "-B", "-m", "jattn.run_name", str(DEFAULT)], capture_output=True, text=True, cwd=ROOT
-    )
+        [sys.executable, "-B", "-m", "jattn.make.run_name", str(DEFAULT)], capture_output=True, text=True,
+        cwd=ROOT)
     assert (ok.returncode, ok.stdout) == (0, "default\n")
     bad = subprocess.run(
-        [sys.executable, "-B", "-m", "jattn.run_name", str(tmp_path / "nope.yaml")],
+        [sys.executable, "-B", "-m", "jattn.make.run_name", str(tmp_path / "nope.yaml")],
         capture_output=True,
         text=True,
         cwd=ROOT,

@@ -1,5 +1,5 @@
-"""The learners' race on a synthetic world: what the learners receive, and streams that do not
-depend on checkpoints or budgets."""
+"""The learners' race on a synthetic course: what the learners receive, streams that do not depend
+on checkpoints or budgets, and a learner added to the registry racing like the others."""
 
 import dataclasses
 
@@ -7,10 +7,15 @@ import numpy as np
 import pytest
 
 from jattn.config import SubjectConfig, load_config
-from jattn.episodes.learner_world import People
-from jattn.evaluation import learner_race as race
-from jattn.evaluation.experience import SETTINGS
+from jattn.episodes.people import People
 from jattn.learning import passive, reinforcement
+from jattn.race import course as courses
+from jattn.race import registry
+from jattn.race.control import control_curves
+from jattn.race.course import Course
+from jattn.race.engine import race
+from jattn.race.learners import passive as passive_runner
+from jattn.race.learners import reinforcement as reinforcement_runner
 from tests.conftest import CI_CONFIG
 
 TOYS_M = np.array([(-0.25, 0.21, 0.35), (0, 0.21, 0.35), (0.25, 0.21, 0.35),
@@ -47,8 +52,9 @@ class _FakeFrames:
 
 @pytest.fixture
 def fake_perception(monkeypatch):
-    monkeypatch.setattr(race, "rest_poses", _fake_rest_poses)
-    monkeypatch.setattr(race, "CaregiverFrames", _FakeFrames)
+    monkeypatch.setattr(passive_runner, "rest_poses", _fake_rest_poses)
+    monkeypatch.setattr(courses, "rest_poses", _fake_rest_poses)
+    monkeypatch.setattr(reinforcement_runner, "CaregiverFrames", _FakeFrames)
 
 
 def _config(**learners):
@@ -56,7 +62,7 @@ def _config(**learners):
     return dataclasses.replace(config, learners=dataclasses.replace(config.learners, **learners))
 
 
-def _world(seat_shift_m=0.0, face_shift_m=0.0, seed=3) -> race.World:
+def _world(seat_shift_m=0.0, face_shift_m=0.0, seed=3) -> Course:
     rng = np.random.default_rng(seed)
     heads = np.array([[-0.05, -0.2, 1.0], [0.05, -0.2, 1.0]]) + seat_shift_m
     faces = np.array([[-0.05, -0.2, 1.0], [0.05, -0.2, 1.0]]) + face_shift_m
@@ -67,20 +73,18 @@ def _world(seat_shift_m=0.0, face_shift_m=0.0, seed=3) -> race.World:
     toys = rng.integers(len(TOYS_M), size=40)
     who = np.arange(40) % 2
     test_toys = rng.integers(len(TOYS_M), size=20)
-    return race.World(seed, people, who, _fake_rest_poses(None, 0, TOYS_M[toys], rng, None)[0],
+    return Course(seed, people, who, _fake_rest_poses(None, 0, TOYS_M[toys], rng, None)[0],
                       TOYS_M[toys] + 0.005, 10.6, np.arange(20) % 2, test_toys,
                       _fake_rest_poses(None, 0, TOYS_M[test_toys], rng, None)[0])
 
 
 def _everything(config, world):
-    chosen = race.parameters(config)
+    chosen = registry.chosen(config)
     out = {}
-    for setting in SETTINGS:
-        out[f"active_{setting}"] = race.active_curve(config, world, chosen.active, setting)
-        out[f"passive_{setting}"] = race.passive_curve(config, world, chosen.passive, "moving", setting)
-        out[f"rl_{setting}"] = race.reinforcement_curve(config, world, chosen.reinforcement, setting)
-    out["passive_fixed"] = race.passive_curve(config, world, chosen.passive, "fixed", "mixed")
-    out["control"] = race.control_curves(config, world, chosen)
+    for item, run in registry.runs():
+        for setting in run.settings:
+            out[f"{run.key}_{setting}"] = race(item, config, world, chosen[item.name], setting, run)
+    out["control"] = control_curves(config, world, chosen, out["active_mixed"].accuracy)
     return out
 
 
@@ -108,11 +112,11 @@ def test_the_reinforcement_stream_does_not_depend_on_the_checkpoints(fake_percep
     tables = []
     for steps in ((2500,), (300, 1000, 2500)):
         recording = _Recording(reinforcement.GazeFollowingAgent)
-        monkeypatch.setattr(race, "GazeFollowingAgent", recording)
+        monkeypatch.setattr(reinforcement_runner, "GazeFollowingAgent", recording)
         config = _config(reinforcement_checkpoints=steps, rl_session_steps=700)
-        accuracy, events = race.reinforcement_curve(config, _world(), race.parameters(config).reinforcement,
-                                                    "mixed")
-        tables.append((recording.made[0].q.copy(), accuracy[-1], events[-1]))
+        item = registry.entry("reinforcement")
+        curve = race(item, config, _world(), registry.chosen(config)[item.name], "mixed")
+        tables.append((recording.made[0].q.copy(), curve.accuracy[-1], curve.events[-1]))
     assert np.array_equal(tables[0][0], tables[1][0]) and tables[0][1:] == tables[1][1:]
 
 
@@ -120,28 +124,81 @@ def test_the_passive_stream_does_not_depend_on_the_checkpoints(fake_perception, 
     weights = []
     for steps in ((1200,), (100, 700, 1200)):
         recording = _Recording(passive.PassiveLearner)
-        monkeypatch.setattr(race, "PassiveLearner", recording)
+        monkeypatch.setattr(passive_runner, "PassiveLearner", recording)
         config = _config(passive_checkpoints=steps)
-        race.passive_curve(config, _world(), race.parameters(config).passive, "moving", "mixed")
+        race(registry.entry("passive"), config, _world(), registry.chosen(config)["passive"], "mixed")
         weights.append(recording.made[0].weights())
     for name, value in weights[0].items():
         assert np.array_equal(value, weights[1][name]), name
 
 
 def test_the_test_is_drawn_apart_from_the_active_learners_points(fake_perception, monkeypatch):
-    # Nico's points come from the generator build_world gives for them (as many draws as
-    # points): a larger active budget must leave the test trials as they were.
+    # Nico's points come from the stream the course gives them (as many draws as points): a
+    # larger active budget must leave the test trials as they were.
     people = _world().people
 
     def calibrate(config, subjects, noise, reach_model, points, rng, camera_seed):
         poses = _unit(rng.normal(size=(points, 3)))
         return people, [(k % 2, poses[k], TOYS_M[k % len(TOYS_M)]) for k in range(points)], 10.6
 
-    monkeypatch.setattr(race, "calibrate_people", calibrate)
-    monkeypatch.setattr(race, "people_of", lambda config, seed: people.subjects)
-    small, large = (race.build_world(_config(active_checkpoints=(budget,), active_same_checkpoints=(2,)), 5, {})
+    monkeypatch.setattr(courses, "calibrate_people", calibrate)
+    monkeypatch.setattr(courses, "people_of", lambda config, seed: people.subjects)
+    small, large = (courses.build(_config(active_checkpoints=(budget,), active_same_checkpoints=(2,)), 5, {})
                     for budget in (4, 12))
     assert len(small.point_head_poses) == 4 and len(large.point_head_poses) == 12
     np.testing.assert_array_equal(small.point_head_poses, large.point_head_poses[:4])
     np.testing.assert_array_equal(small.test_toys, large.test_toys)
     np.testing.assert_array_equal(small.test_poses, large.test_poses)
+
+
+@dataclasses.dataclass(frozen=True)
+class _NoParameters:
+    """The trivial learner has no constants."""
+
+
+class _FirstToy:
+    """A trivial learner: names the first toy for every head pose it can read, and counts what it
+    was given."""
+
+    def __init__(self, lane, parameters):
+        self.lane, self.given, self.events = lane, [], 0
+
+    def learn(self, until):
+        self.given.append(until)
+        self.events = until
+
+    def name_toys(self, head_poses):
+        return np.where(np.all(np.isfinite(head_poses), axis=1), 0, -1)
+
+
+def test_a_learner_added_to_the_registry_races_and_enters_the_artifact(fake_perception, monkeypatch):
+    """One entry added to the registry: the race makes it per lane, gives it its checkpoints in
+    order, scores what it names on the course's test, and compare-learners' curves and metrics
+    name it by its key."""
+    from jattn.race.learner import EVENTS, Entry
+    from jattn.stages import compare_learners
+
+    made = []
+
+    def make(lane, parameters):
+        made.append(_FirstToy(lane, parameters))
+        return made[-1]
+
+    added = Entry("first_toy", _NoParameters, make, EVENTS, checkpoints_of="passive")
+    monkeypatch.setattr(registry, "LEARNERS", (*registry.LEARNERS, added))
+    config = _config(passive_checkpoints=(200, 600), passive_same_checkpoints=(100, 300),
+                     reinforcement_checkpoints=(300, 900), reinforcement_same_checkpoints=(300, 600))
+    world = _world()
+    curves, seconds = compare_learners.race_course(config, world)
+    share = float(np.mean(world.test_toys == 0))  # its every answer is toy 0: right where hers is
+    assert curves["accuracy_first_toy_mixed"] == [share, share]
+    assert curves["accuracy_first_toy_same"] == [share, share]
+    assert [learner.given for learner in made] == [[100, 300], [100, 300], [200, 600]]  # same x2, then mixed
+    assert [learner.lane.group for learner in made] == [[0], [1], [0, 1]]
+    assert "first_toy" in seconds
+    steps = {f"checkpoints_{item.artifact_key}_{setting}": np.array(registry.checkpoints(config, item, setting))
+             for item in registry.LEARNERS for setting in ("same", "mixed")}
+    arrays = {"seeds": np.array([3]), **{key: np.array([value]) for key, value in curves.items()}, **steps}
+    metrics = compare_learners._metrics(arrays, (0.5,), len(TOYS_M), 40)
+    assert metrics["final_accuracy_first_toy_mixed"]["mean"] == share
+    assert "factor_events_50_first_toy_same" in metrics  # a baseline beside passive and rl

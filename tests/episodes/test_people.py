@@ -1,6 +1,6 @@
 import numpy as np
 
-from jattn.episodes.learner_world import People
+from jattn.episodes.people import People
 
 TOYS_M = np.array([[-0.25, 0.21, 0.35], [0.0, 0.21, 0.35], [0.25, 0.21, 0.75]])
 

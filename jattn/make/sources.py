@@ -23,7 +23,7 @@ strings (the registry's ``"module:function"``), which the caller gives as roots.
 
 Data: a module reads ``data/<file>`` when one of its string constants (without spaces) is that
 file's name (or ``data/<name>``), or a ``*`` glob with a suffix that matches it -- as
-``jattn.figures.report`` names ``"paper.yaml"`` (``PAPER = ... / "data" / "paper.yaml"``); a rule
+``jattn.figures.report`` names ``"paper.yaml"`` (``PAPER = "paper.yaml"``); a rule
 that reaches the module lists the file.
 """
 
@@ -35,7 +35,9 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from jattn.core.paths import PACKAGE
+
+ROOT = PACKAGE.parent  # the source tree: the package and the data/ beside it
 PACKAGE = "jattn"
 
 # What the walk asks for: the module as imported, one of its names, or all of it.

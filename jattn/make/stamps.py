@@ -1,10 +1,10 @@
-"""Per-section config stamps for the Makefile: ``python -m jattn.sections CONFIG RUN_DIR [RUN]``.
+"""Per-section config stamps for the Makefile: ``python -m jattn.make.stamps CONFIG RUN_DIR [RUN]``.
 
 Writes ``RUN_DIR/.config/<section>.yaml`` for every top-level config section (the
 resolved values, after ``extends:``), rewriting a file only when its section changed.
 Make targets depend on the stamps of the sections their stage reads, so editing one
 section reruns only the stages downstream of it. With ``RUN`` (the run name make read from
-the config without PyYAML, ``jattn.run_name``), it first checks that the full loader agrees,
+the config without PyYAML, ``jattn.make.run_name``), it first checks that the full loader agrees,
 so make never writes a run folder ``jattn --config CONFIG`` would not.
 """
 
@@ -42,7 +42,7 @@ def stamp(config_path: Path, run_dir: Path, run_name: str | None = None) -> list
 
 def main(argv: list[str]) -> int:
     if len(argv) not in (2, 3):
-        print("usage: python -m jattn.sections CONFIG RUN_DIR [RUN]", file=sys.stderr)
+        print("usage: python -m jattn.make.stamps CONFIG RUN_DIR [RUN]", file=sys.stderr)
         return 2
     try:
         stamp(Path(argv[0]), Path(argv[1]), argv[2] if len(argv) == 3 else None)

@@ -1,11 +1,11 @@
-"""A config's ``run.name`` without PyYAML: ``python -m jattn.run_name CONFIG`` prints it.
+"""A config's ``run.name`` without PyYAML: ``python -m jattn.make.run_name CONFIG`` prints it.
 
 The Makefile names its run folder with it (``RUN``), as ``jattn`` does, before the virtual
 environment that holds PyYAML exists: on a fresh clone ``make -n all`` must plan without
 installing anything. So this reads only the part of YAML a config's ``run:`` section and
 ``extends:`` line are written in (a block or a one-line flow mapping, plain or quoted
 scalars, comments), follows ``extends:``, and says so when a file uses anything else rather
-than guess. ``jattn.sections``, which runs in the environment before any stage, checks the
+than guess. ``jattn.make.stamps``, which runs in the environment before any stage, checks the
 answer against the full loader, so a misreading stops make before it writes a run.
 Standard library only: this module must import without the project's dependencies.
 """
@@ -16,13 +16,8 @@ import re
 import sys
 from pathlib import Path
 
-DEFAULT_RUN = "default"  # RunConfig.name's default, for a config chain that names no run
-_PLAIN = r"[A-Za-z0-9_-][A-Za-z0-9._-]*"
-RUN_NAME = re.compile(rf"{_PLAIN}(/{_PLAIN})?")
-RUN_NAME_RULE = (
-    "a run is one plain folder name under runs/ (letters, digits, '-', '_' and '.', "
-    "not starting with '.'), or a sweep's point: SWEEP/POINT"
-)
+from jattn.core.names import DEFAULT_RUN, RUN_NAME, RUN_NAME_RULE
+
 _TOP_KEY = re.compile(r"([A-Za-z_][\w-]*)\s*:(?:\s+(.*))?$")
 _NESTED_KEY = re.compile(r"(\s+)([A-Za-z_][\w-]*)\s*:(?:\s+(.*))?$")
 
@@ -126,7 +121,7 @@ def _flow_name(value: str, where: str, name: str | None) -> str | None:
 
 def main(argv: list[str]) -> int:
     if len(argv) != 1:
-        print("usage: python -m jattn.run_name CONFIG", file=sys.stderr)
+        print("usage: python -m jattn.make.run_name CONFIG", file=sys.stderr)
         return 2
     try:
         print(run_name(Path(argv[0])))

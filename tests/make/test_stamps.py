@@ -1,6 +1,6 @@
 import os
 
-from jattn.sections import main, stamp
+from jattn.make.stamps import main, stamp
 from tests.conftest import CI_CONFIG
 
 

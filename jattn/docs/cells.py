@@ -1,0 +1,65 @@
+"""A recorded value as a table cell of the page or the README: a rate, a number, a rate with its
+interval, the spread over seeds, a time. Nothing here computes a result: ``n/a``, ``not
+measured`` or the command that would measure it stand where a source has no value."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from jattn.docs.sources import Sources
+
+
+def pct(value: Any) -> str:
+    return "n/a" if value is None else f"{100 * value:.1f}%"
+
+
+def num(value: Any, digits: int = 2, unit: str = "") -> str:
+    return "n/a" if value is None else f"{value:.{digits}f}{unit}"
+
+
+def ci(s: Sources, artifact: str, key: str, interval: str | None = None) -> str:
+    """A rate with its interval (``<interval>_ci_low`` / ``_ci_high``, by default ``<key>_ci_*``)."""
+    value = s.metric(artifact, key)
+    low, high = (s.metric(artifact, f"{interval or key}_ci_{end}") for end in ("low", "high"))
+    if value is None:
+        return "not measured"
+    if low is not None and high is not None:
+        return f"{pct(value)} [{100 * low:.1f}, {100 * high:.1f}]"
+    return pct(value)
+
+
+def over_seeds(s: Sources, metric: str, unit: str = "%") -> str:
+    summary = s.sweeps.get("seeds")
+    stats = ((summary or {}).get("over_seeds") or {}).get(metric) if summary else None
+    if not stats or stats.get("mean") is None:
+        return "`make seeds`"
+
+    def fmt(v: float) -> str:
+        return f"{100 * v:.1f}" if unit == "%" else f"{v:.2f}"
+
+    cell = f"{fmt(stats['mean'])}{'%' if unit == '%' else unit if unit == '°' else ''}"
+    if stats.get("ci_low") is not None:
+        cell += f" [{fmt(stats['ci_low'])}, {fmt(stats['ci_high'])}]"
+    if stats.get("min") is not None:
+        cell += f", {fmt(stats['min'])}-{fmt(stats['max'])}"
+    return cell
+
+
+def pair(s: Sources, artifact: str, keys: tuple[str, ...], digits: int = 2, unit: str = "") -> str:
+    """Several of an artifact's metrics, ``a / b`` and the unit."""
+    return " / ".join(num(s.metric(artifact, key), digits) for key in keys) + unit
+
+
+def run_seed(s: Sources) -> str:
+    return str((s.headers.get("evaluation") or {}).get("seed", "?"))
+
+
+def sweep_seeds(s: Sources) -> str:
+    seeds = ((s.sweeps.get("seeds") or {}).get("sweep") or {}).get("seeds")
+    return f"seeds {min(seeds)}-{max(seeds)}" if seeds else "over seeds"
+
+
+def minutes(seconds: float | None) -> str:
+    if seconds is None:
+        return "not measured"
+    return f"{seconds / 60:.0f} min" if seconds >= 90 else f"{seconds:.0f} s"

@@ -1,0 +1,108 @@
+"""The sources ``docs/measurements.md`` is made from: finding and reading them, the sha256 of
+each that the page ends with, and ``--check`` (``make docs-check``), which fails when a source on
+this machine is not the one the page was made from: the page is older than the artifacts.
+
+Its sources are the default run's artifact headers and ``report.md`` (``runs/default/``), the
+two sweeps around it (``runs/seeds/``, ``runs/caregiver/``) and the committed benchmark results
+(``benchmarks/results/*.yaml``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+PAGE = Path("docs/measurements.md")
+README = Path("README.md")
+RUN = Path("runs/default")
+STAGE_HEADERS = (
+    "babble",
+    "reach_model",
+    "pointing",
+    "reach_curve",
+    "headpose",
+    "rbfn",
+    "evaluation",
+    "learners",
+    "learners_tuning",
+    "active",
+)
+SWEEPS = {"seeds": Path("runs/seeds/sweep.yaml"), "caregiver": Path("runs/caregiver/sweep.yaml")}
+BENCHMARKS = Path("benchmarks/results")
+FRESH_CLONE = BENCHMARKS / "fresh_clone.yaml"
+SOURCES_MARK = "<!-- sources: the files this page was made from, and their sha256 -->"
+
+
+def sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def candidate_sources(root: Path) -> list[Path]:
+    """Every file this page reads, relative to ``root``, that exists there."""
+    paths = [RUN / f"{name}.yaml" for name in STAGE_HEADERS] + [RUN / "report.md", *SWEEPS.values()]
+    paths += sorted(p.relative_to(root) for p in (root / BENCHMARKS).glob("*.yaml"))
+    return [p for p in paths if (root / p).is_file()]
+
+
+def read_yaml(root: Path, path: Path) -> Any:
+    try:
+        return yaml.safe_load((root / path).read_text())
+    except (OSError, yaml.YAMLError):
+        return None
+
+
+class Sources:
+    """The sources found under ``root``, read once."""
+
+    def __init__(self, root: Path):
+        self.root = root
+        self.paths = candidate_sources(root)
+        self.headers = {
+            name: read_yaml(root, RUN / f"{name}.yaml")
+            for name in STAGE_HEADERS
+            if RUN / f"{name}.yaml" in self.paths
+        }
+        self.sweeps = {name: read_yaml(root, path) for name, path in SWEEPS.items() if path in self.paths}
+        self.clone = read_yaml(root, FRESH_CLONE) if FRESH_CLONE in self.paths else None
+
+    def metric(self, artifact: str, key: str) -> Any:
+        header = self.headers.get(artifact) or {}
+        return (header.get("metrics") or {}).get(key)
+
+
+def sources_section(s: Sources) -> str:
+    """The page's last section: the source -> sha256 listing that ``check`` reads back."""
+    listing = {str(path): sha256(s.root / path) for path in s.paths}
+    return "## Sources\n\n" + SOURCES_MARK + "\n```yaml\n" + yaml.safe_dump(listing, sort_keys=True) + "```"
+
+
+def recorded_sources(text: str) -> dict[str, str]:
+    """The source -> sha256 listing a page ends with ({} when it has none)."""
+    _, mark, rest = text.partition(SOURCES_MARK)
+    if not mark:
+        return {}
+    block = rest.split("```yaml\n", 1)[-1].split("```", 1)[0]
+    loaded = yaml.safe_load(block) or {}
+    return {str(k): str(v) for k, v in loaded.items()} if isinstance(loaded, dict) else {}
+
+
+def check(root: Path = ROOT) -> list[str]:
+    """Why the page is older than its sources on this machine ([] when it is not)."""
+    page_path = root / PAGE
+    if not page_path.is_file():
+        return [f"{PAGE} is missing: run `make measurements`"]
+    recorded = recorded_sources(page_path.read_text())
+    problems = []
+    for path in candidate_sources(root):
+        if str(path) not in recorded:
+            problems.append(f"{path} exists but {PAGE} was not made from it")
+        elif sha256(root / path) != recorded[str(path)]:
+            problems.append(f"{path} changed after {PAGE} was made")
+    for name in recorded:
+        if Path(name).parent == BENCHMARKS and not (root / name).is_file():
+            problems.append(f"{PAGE} was made from {name}, which is gone")
+    return problems
