@@ -91,15 +91,16 @@ TARGET_collect_headpose := $(RUNDIR)/headpose.npz
 SOURCES_collect_headpose := $(SOURCES_cli) jattn/core/geometry.py jattn/core/headset.py \
   jattn/core/seeding.py jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py \
   jattn/episodes/audience.py jattn/episodes/calibration.py jattn/episodes/robot_led.py \
-  jattn/episodes/session.py jattn/episodes/stillness.py jattn/learning/__init__.py \
-  jattn/learning/attention.py jattn/learning/forward_model.py jattn/learning/rbfn.py \
-  jattn/learning/reaching.py jattn/learning/social_delay.py jattn/learning/toy_choice.py \
-  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
-  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
-  jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
-  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/collect_headpose.py jattn/world/caregiver.py \
-  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/episodes/session.py jattn/episodes/stillness.py jattn/episodes/tracking.py \
+  jattn/learning/__init__.py jattn/learning/attention.py jattn/learning/forward_model.py \
+  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/social_delay.py \
+  jattn/learning/toy_choice.py jattn/perception/__init__.py jattn/perception/blobs.py \
+  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
+  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
+  jattn/stages/__init__.py jattn/stages/collect_headpose.py jattn/world/caregiver.py jattn/world/frames.py \
+  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
+  jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/headpose.npz: $(RUNDIR)/pointing.npz $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect) $(SOURCES_collect_headpose)
 	$(JATTN) collect-headpose $(COMMON)
 
@@ -133,16 +134,17 @@ TARGET_evaluate := $(RUNDIR)/evaluation.npz
 SOURCES_evaluate := $(SOURCES_cli) jattn/artifacts/rbfn.py jattn/core/geometry.py jattn/core/headset.py \
   jattn/core/seeding.py jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py \
   jattn/episodes/audience.py jattn/episodes/caregiver_led.py jattn/episodes/robot_led.py \
-  jattn/evaluation/__init__.py jattn/evaluation/bayes.py jattn/evaluation/closed_loop.py \
-  jattn/evaluation/intervals.py jattn/evaluation/peers.py jattn/evaluation/protocols.py \
-  jattn/learning/__init__.py jattn/learning/attention.py jattn/learning/forward_model.py \
-  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/social_delay.py \
-  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
-  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
-  jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
-  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/evaluate.py jattn/world/caregiver.py \
-  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/episodes/tracking.py jattn/evaluation/__init__.py jattn/evaluation/bayes.py \
+  jattn/evaluation/closed_loop.py jattn/evaluation/intervals.py jattn/evaluation/peers.py \
+  jattn/evaluation/protocols.py jattn/learning/__init__.py jattn/learning/attention.py \
+  jattn/learning/forward_model.py jattn/learning/rbfn.py jattn/learning/reaching.py \
+  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
+  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
+  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
+  jattn/stages/__init__.py jattn/stages/evaluate.py jattn/world/caregiver.py jattn/world/frames.py \
+  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
+  jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/evaluation.npz: $(RUNDIR)/headpose.npz $(RUNDIR)/rbfn.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointing.npz $(RUNDIR)/babble.npz $(call section,run world point caregiver collect rbfn evaluate) $(SOURCES_evaluate)
 	$(JATTN) evaluate $(COMMON)
 
@@ -152,10 +154,11 @@ SOURCES_draw_evaluate := $(SOURCES_cli) data/earlier_world.yaml data/noiseless_w
   jattn/artifacts/rbfn.py jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py \
   jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py \
   jattn/episodes/calibration.py jattn/episodes/caregiver_frames.py jattn/episodes/people.py \
-  jattn/episodes/robot_led.py jattn/episodes/stillness.py jattn/episodes/visits.py jattn/figures/__init__.py \
-  jattn/figures/active_report.py jattn/figures/attention.py jattn/figures/learners_report.py \
-  jattn/figures/plots.py jattn/figures/report.py jattn/figures/social_delay.py jattn/figures/sweep_report.py \
-  jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
+  jattn/episodes/robot_led.py jattn/episodes/stillness.py jattn/episodes/tracking.py \
+  jattn/episodes/visits.py jattn/figures/__init__.py jattn/figures/active_report.py \
+  jattn/figures/attention.py jattn/figures/learners_report.py jattn/figures/plots.py jattn/figures/report.py \
+  jattn/figures/social_delay.py jattn/figures/sweep_report.py jattn/figures/text.py \
+  jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
   jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
   jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
   jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
@@ -175,8 +178,8 @@ TARGET_tune_learners := $(RUNDIR)/learners_tuning.npz
 SOURCES_tune_learners := $(SOURCES_cli) jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py \
   jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py \
   jattn/episodes/calibration.py jattn/episodes/caregiver_frames.py jattn/episodes/people.py \
-  jattn/episodes/robot_led.py jattn/episodes/stillness.py jattn/episodes/visits.py \
-  jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
+  jattn/episodes/robot_led.py jattn/episodes/stillness.py jattn/episodes/tracking.py \
+  jattn/episodes/visits.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
   jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
   jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
   jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
@@ -198,10 +201,11 @@ TARGET_compare_learners := $(RUNDIR)/learners.npz
 SOURCES_compare_learners := $(SOURCES_cli) jattn/core/geometry.py jattn/core/headset.py \
   jattn/core/seeding.py jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py \
   jattn/episodes/audience.py jattn/episodes/calibration.py jattn/episodes/caregiver_frames.py \
-  jattn/episodes/people.py jattn/episodes/robot_led.py jattn/episodes/stillness.py jattn/episodes/visits.py \
-  jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/learning/__init__.py \
-  jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
-  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
+  jattn/episodes/people.py jattn/episodes/robot_led.py jattn/episodes/stillness.py \
+  jattn/episodes/tracking.py jattn/episodes/visits.py jattn/evaluation/__init__.py \
+  jattn/evaluation/intervals.py jattn/learning/__init__.py jattn/learning/active.py \
+  jattn/learning/attention.py jattn/learning/forward_model.py jattn/learning/gaze_session.py \
+  jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
   jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
   jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
   jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
@@ -221,11 +225,11 @@ SOURCES_draw_compare_learners := $(SOURCES_cli) data/earlier_world.yaml data/noi
   data/paper.yaml jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py jattn/core/streams.py \
   jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
   jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
-  jattn/episodes/stillness.py jattn/episodes/visits.py jattn/evaluation/__init__.py \
-  jattn/evaluation/intervals.py jattn/figures/__init__.py jattn/figures/active_report.py \
-  jattn/figures/learners.py jattn/figures/learners_report.py jattn/figures/plots.py jattn/figures/report.py \
-  jattn/figures/social_delay.py jattn/figures/sweep_report.py jattn/figures/text.py \
-  jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
+  jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py \
+  jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/figures/__init__.py \
+  jattn/figures/active_report.py jattn/figures/learners.py jattn/figures/learners_report.py \
+  jattn/figures/plots.py jattn/figures/report.py jattn/figures/social_delay.py jattn/figures/sweep_report.py \
+  jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
   jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
   jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
   jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
@@ -246,16 +250,17 @@ TARGET_active := $(RUNDIR)/active.npz
 SOURCES_active := $(SOURCES_cli) jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py \
   jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py \
   jattn/episodes/calibration.py jattn/episodes/people.py jattn/episodes/robot_led.py \
-  jattn/episodes/stillness.py jattn/episodes/visits.py jattn/evaluation/__init__.py \
-  jattn/evaluation/intervals.py jattn/learning/__init__.py jattn/learning/active.py \
-  jattn/learning/attention.py jattn/learning/forward_model.py jattn/learning/rbfn.py \
-  jattn/learning/reaching.py jattn/learning/social_delay.py jattn/learning/toy_choice.py \
-  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
-  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
-  jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
-  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/active.py jattn/world/caregiver.py \
-  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py \
+  jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/learning/__init__.py \
+  jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
+  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/social_delay.py \
+  jattn/learning/toy_choice.py jattn/perception/__init__.py jattn/perception/blobs.py \
+  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
+  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
+  jattn/stages/__init__.py jattn/stages/active.py jattn/world/caregiver.py jattn/world/frames.py \
+  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
+  jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/active.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn active) $(SOURCES_active)
 	$(JATTN) active $(COMMON)
 

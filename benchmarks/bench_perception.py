@@ -41,7 +41,7 @@ def main() -> None:
     config = load_config(args.config)
     world = config.world
     with Scene(world, camera_seed=(0, "bench-perception")) as scene:
-        robot = Robot(scene, config)
+        robot = Robot(scene, config.point)
         robot.look(Gaze().turned(neck_pitch=30.0))
         robot.pose_arm(np.radians(config.render.arm_deg))
 

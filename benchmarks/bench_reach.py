@@ -37,7 +37,7 @@ def main() -> None:
     times = {"model-only reach": [], "visual-feedback reach": [], "jacobian": [], "pybullet ik": []}
     ticks = {"model-only reach": [], "visual-feedback reach": []}
     with Scene(config.world, camera_seed=(0, "bench-reach")) as scene:
-        robot = Robot(scene, config, arm)
+        robot = Robot(scene, config.point, arm)
         _, targets = random_poses(scene, args.targets, arm.lower_rad, arm.upper_rad, rng)
         for target in targets:
             robot.look_at(target)

@@ -10,7 +10,8 @@ stage's single stream, ``generator(seed, "train-rbfn")``, is named where it is d
   reinforcement learner's): they stay as they are, for the same draws.
 - ``ActiveStreams``: ``jattn active``'s (and ``PointAndRead-v0``'s).
 - ``CollectStreams``: ``collect-headpose``'s, per caregiver (and the films' walk through it).
-- ``camera_exposure``, ``reach_curve_seed``, ``evaluate_repeat``, ``closed_loop_film``.
+- ``camera_exposure``, ``reach_curve_seed``, ``evaluate_repeat``, ``closed_loop_trials``,
+  ``closed_loop_film``.
 """
 
 from __future__ import annotations
@@ -189,6 +190,12 @@ def reach_curve_seed(seed: int, index: int) -> tuple[np.random.Generator, tuple[
 def evaluate_repeat(seed: int, repeat: int) -> np.random.Generator:
     """``evaluate``'s ``repeat``-th resplit of the samples."""
     return generator(seed, f"evaluate/repeat-{repeat}")
+
+
+def closed_loop_trials(seed: int, index: int) -> tuple[np.random.Generator, tuple[int, str]]:
+    """``evaluate``'s closed-loop trials with caregiver ``index``: (her draws, its scene's camera seed)."""
+    name = f"evaluate/closed-loop/{index}"
+    return generator(seed, name), (seed, name)
 
 
 def closed_loop_film(seed: int, subject: str) -> tuple[np.random.Generator, tuple[int, str]]:

@@ -79,7 +79,7 @@ class LiveScene:
 
         self.config = config
         self.scene = Scene(config.world, camera_seed=camera_seed).__enter__()
-        self.robot = Robot(self.scene, config, Arm.from_arrays(reach_model))
+        self.robot = Robot(self.scene, config.point, Arm.from_arrays(reach_model))
         self.robot.pose_arm(np.zeros(6))
         self.person = self.scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
         self.audience = None
@@ -91,20 +91,17 @@ class LiveScene:
 
         if self.seated != index:
             try:
-                self.audience = engage(self.robot, self.person, np.asarray(head_m))
+                self.audience = engage(self.robot, self.person, np.asarray(head_m), self.config.collect,
+                                       index=index)
             except InputError as exc:
                 raise ValueError(str(exc)) from None
             self.seated = index
 
     def track(self, directions: np.ndarray) -> np.ndarray:
         """Her head turned to each of ``directions`` (n, 3) in turn, a frame each, as Nico tracks it."""
-        self.robot.look_at(self.audience.face_m)
-        poses = np.empty_like(directions)
-        for k, direction in enumerate(directions):
-            self.person.face(direction)
-            poses[k] = self.robot.track_head()
-            self.scene.frame()
-        return poses
+        from jattn.episodes.tracking import follow
+
+        return follow(self.robot, self.person, directions, look_at_m=self.audience.face_m)
 
     def picture(self, her_direction: np.ndarray, look_at_m: np.ndarray, caption: tuple[str, str]) -> np.ndarray:
         return picture(self.config, self.robot, self.person, her_direction, look_at_m, caption)

@@ -89,8 +89,9 @@ class PointAndReadEnv(gym.Env):
         if not self.action_space.contains(action):
             raise ValueError(f"action {action!r} is not in {self.action_space}")
         statistical = (self.tracker, self.noise) if self.perception == "statistical" else None
-        episode = point_for(self.visits.robot, self.audience, self.visits.table, self.subjects[self.caregiver],
-                            self.config, self.world_rng, self.caregiver, 0, statistical, toy=int(action))
+        visits, settings = self.visits, self.config
+        episode = point_for(visits.robot, self.audience, visits.table, self.world_rng, settings.collect,
+                            settings.caregiver, statistical=statistical, toy=int(action))
         when_s = episode.complete_s + self.config.collect.extraction_delay_s
         pose = episode.pose_at(when_s)
         self._points += 1

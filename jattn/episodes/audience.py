@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from jattn.config import CollectConfig, SubjectConfig
 from jattn.core.errors import InputError
 from jattn.robot.robot import Robot
 from jattn.world.caregiver import CaregiverBody
@@ -17,6 +18,8 @@ class Audience:
     head_m: np.ndarray  # where her head is (her seat): the world's, for her behaviour and scoring
     eyes_m: np.ndarray  # Nico's eyes while it looks at her: where she looks back to
     face_m: np.ndarray  # where Nico found her face in its images: where it looks back to
+    subject: SubjectConfig | None = None  # how she responds (None: she is turned by hand)
+    index: int = 0  # her place among the caregivers of a session (her samples' ``subject``)
     # Nico's threshold for "her head is still" (deg/s) and the speeds it learned it from
     # (``episodes/stillness``); NaN until it has watched her (collect.stillness: learned).
     rest_speed_deg_s: float = float("nan")
@@ -33,20 +36,21 @@ class Table:
     shoulder_m: np.ndarray
 
 
-def engage(robot: Robot, person: CaregiverBody, head_m: np.ndarray) -> Audience:
-    """Seat her with her head at ``head_m``, looking at Nico; Nico finds her face in its own
-    images and looks at it: the engagement that starts every episode (paper III-B).
+def engage(robot: Robot, person: CaregiverBody, head_m: np.ndarray, collect: CollectConfig,
+           subject: SubjectConfig | None = None, index: int = 0) -> Audience:
+    """Seat her (``subject``, the ``index``-th caregiver) with her head at ``head_m``, looking at
+    Nico; Nico finds her face in its own images (searching from ``collect.face_search_gaze``) and
+    looks at it: the engagement that starts every episode (paper III-B).
 
     Raises:
         InputError: Nico cannot find her face (a config problem: seat or search gaze).
     """
     person.seat(head_m)
     person.face(robot.eyes_centre_m() - head_m)
-    face = robot.find_face()
+    face = robot.find_face(collect.face_search_gaze)
     if face is None:
         raise InputError("Nico cannot find the caregiver's face from collect.face_search_gaze "
                          f"(her head at {np.round(head_m, 3).tolist()} m, caregiver.head_centre_m "
                          "plus the subject's seat_offset_m); seat her in front of Nico")
-    collect = robot.config.collect
     fixed = collect.rest_speed_deg_s if collect.stillness == "fixed" else float("nan")  # else: learned
-    return Audience(person, head_m, robot.eyes_centre_m(), face, fixed)
+    return Audience(person, head_m, robot.eyes_centre_m(), face, subject, index, fixed)

@@ -15,6 +15,7 @@ import numpy as np
 
 from jattn.core.geometry import slerp, unit
 from jattn.episodes.audience import Audience, Table
+from jattn.episodes.tracking import follow
 from jattn.perception.tracker_model import TrackerModel
 from jattn.robot.robot import Robot
 
@@ -48,11 +49,7 @@ def calibrate(robot: Robot, audience: Audience, table: Table, frames: int, neigh
     the tracker reported (NaN: lost)."""
     truth = calibration_directions(audience, table, frames, rng)
     robot.look_at(audience.face_m)
-    tracked = np.empty_like(truth)
     with robot.scene.aside():  # the rendered mode has no calibration: its camera noise stays as is
-        for k, direction in enumerate(truth):
-            audience.person.face(direction)
-            tracked[k] = robot.track_head()
-            robot.scene.frame()
+        tracked = follow(robot, audience.person, truth)
     audience.person.face(robot.eyes_centre_m() - audience.head_m)  # back to looking at Nico
     return TrackerModel.fit(truth, tracked, neighbours, rng=rng), truth, tracked

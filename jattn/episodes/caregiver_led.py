@@ -13,10 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jattn.config import Config, SubjectConfig
+from jattn.config import CaregiverConfig, EvaluateConfig
 from jattn.core.timing import FRAME_S
 from jattn.episodes.audience import Audience
 from jattn.episodes.robot_led import Watcher
+from jattn.episodes.tracking import follow
 from jattn.learning.social_delay import settled_pose
 from jattn.robot.robot import Robot
 from jattn.world import subjects as behaviour
@@ -32,34 +33,39 @@ class Watch:
     true_pose: np.ndarray
 
 
-def watch_her(robot: Robot, audience: Audience, subject: SubjectConfig, toy_m: np.ndarray,
-              config: Config, rng: np.random.Generator, watcher: Watcher | None = None) -> Watch:
-    """She turns to the toy at ``toy_m``; Nico tracks her until her head settles. ``watcher`` is
-    shown every frame (``jattn video``)."""
-    settings = config.evaluate
+def watch_her(robot: Robot, audience: Audience, toy_m: np.ndarray, settings: EvaluateConfig,
+              caregiver: CaregiverConfig, rng: np.random.Generator, watcher: Watcher | None = None) -> Watch:
+    """She (``audience``) turns to the toy at ``toy_m``; Nico tracks her until her head settles, as
+    ``settings`` (the ``evaluate`` section) says; her response is her subject model's with
+    ``caregiver``'s constants. ``watcher`` is shown every frame (``jattn video``)."""
     onset = settings.closed_loop_onset_s
     # She decides at `onset`; with no arm to follow, her response starts from there.
-    plan = behaviour.plan_response(config.caregiver, subject, audience.head_m, audience.eyes_m, toy_m,
+    plan = behaviour.plan_response(caregiver, audience.subject, audience.head_m, audience.eyes_m, toy_m,
                                    onset, onset, rng)
     times = np.arange(0.0, onset + settings.closed_loop_watch_s + 1e-9, FRAME_S)
     truth = plan.directions_at(times)
-    tracked = np.full_like(truth, np.nan)
-    neutral = None
-    for frame, now in enumerate(times):
-        audience.person.face(truth[frame])
-        tracked[frame] = robot.track_head()
+    seen: list[Watch] = []  # what Nico read, once it has
+    tracked_so_far = np.full_like(truth, np.nan)
+    neutral: list[np.ndarray] = []  # her pose before she turns, once Nico has it
+
+    def read(frame: int, pose: np.ndarray) -> bool:
+        """Each frame: shown to the watcher; from her decision on, whether her head has settled."""
+        tracked_so_far[frame] = pose
         if watcher is not None:
-            watcher.frame(robot, frame, True, tracked[frame])
-        robot.scene.frame()
-        if now < onset:
-            continue
-        if neutral is None:
-            before = tracked[:frame][np.all(np.isfinite(tracked[:frame]), axis=1)]
+            watcher.frame(robot, frame, True, pose)
+        if times[frame] < onset:
+            return False
+        if not neutral:
+            before = tracked_so_far[:frame][np.all(np.isfinite(tracked_so_far[:frame]), axis=1)]
             if not len(before):
-                return Watch(None, np.nan, truth[-1])
-            neutral = before.mean(axis=0) / np.linalg.norm(before.mean(axis=0))
-        pose = settled_pose(tracked[:frame + 1], neutral, settings.settle_away_deg,
-                            settings.settle_window_frames, settings.settle_deg)
-        if pose is not None:
-            return Watch(pose, float(now - onset), truth[frame])
-    return Watch(None, np.nan, truth[-1])
+                seen.append(Watch(None, np.nan, truth[-1]))
+                return True
+            neutral.append(before.mean(axis=0) / np.linalg.norm(before.mean(axis=0)))
+        settled = settled_pose(tracked_so_far[:frame + 1], neutral[0], settings.settle_away_deg,
+                               settings.settle_window_frames, settings.settle_deg)
+        if settled is not None:
+            seen.append(Watch(settled, float(times[frame] - onset), truth[frame]))
+        return settled is not None
+
+    follow(robot, audience.person, truth, after=read)
+    return seen[0] if seen else Watch(None, np.nan, truth[-1])

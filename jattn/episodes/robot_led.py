@@ -17,9 +17,10 @@ from typing import Protocol
 
 import numpy as np
 
-from jattn.config import CollectConfig, Config, SubjectConfig
+from jattn.config import CaregiverConfig, CollectConfig
 from jattn.core.timing import FRAME_S
 from jattn.episodes.audience import Audience, Table
+from jattn.episodes.tracking import follow
 from jattn.learning.social_delay import estimate_delay
 from jattn.perception.locate import Sighting
 from jattn.perception.tracker_model import TrackerModel
@@ -67,20 +68,21 @@ class Watcher(Protocol):
     def frame(self, robot: Robot, frame: int, watching: bool, tracked: np.ndarray) -> None: ...
 
 
-def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectConfig, config: Config,
-              rng: np.random.Generator, subject_index: int = 0, split: int = 0,
+def point_for(robot: Robot, audience: Audience, table: Table, rng: np.random.Generator, settings: CollectConfig,
+              caregiver: CaregiverConfig, *, split: int = 0,
               statistical: tuple[TrackerModel, np.random.Generator] | None = None,
               toy: int | None = None, watcher: Watcher | None = None, track: bool = True) -> Episode:
-    """Point at ``toy`` (default: one drawn at random from ``rng``, the paper's protocol) for
-    ``subject`` and watch her respond. ``statistical``: her head poses drawn from this tracker
-    model, with its own generator (so that everything else -- the toy's sighting, the point,
-    her response -- is the rendered mode's), not tracked.
+    """Point at ``toy`` (default: one drawn at random from ``rng``, the paper's protocol) for the
+    caregiver of ``audience`` and watch her respond, as ``settings`` (the ``collect`` section)
+    says; how she responds is her subject model's with ``caregiver``'s constants. ``split``: the
+    sample's set (0 her own, 1 the mixed test set). ``statistical``: her head poses drawn from
+    this tracker model, with its own generator (so that everything else -- the toy's sighting,
+    the point, her response -- is the rendered mode's), not tracked.
 
     ``watcher`` is shown the episode (also the frames before Nico watches her, posed for it).
     ``track=False`` skips the rendered tracking (its poses are NaN) and leaves the scene as its
     last frame would: the next episode is the same as after a tracked one -- nothing drawn from
     ``rng`` depends on what Nico saw -- which lets ``jattn video`` walk quickly to the one it films."""
-    settings, caregiver = config.collect, config.caregiver
     if toy is None:
         toy = int(rng.integers(len(table.perceived_m)))
     rest = np.clip(robot.rest_rad + np.radians(rng.normal(0, settings.start_jitter_deg, 6)),
@@ -98,8 +100,9 @@ def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectCo
     start_s = settings.look_at_toy_s + settings.before_point_s
     complete_s = start_s + arm.ticks * FRAME_S
     retract_s = complete_s + settings.hold_s
-    truth = behaviour.episode(caregiver, subject, audience.head_m, audience.eyes_m, table.true_m[attended],
-                              attended, start_s, complete_s, complete_s + settings.after_point_s, rng)
+    truth = behaviour.episode(caregiver, audience.subject, audience.head_m, audience.eyes_m,
+                              table.true_m[attended], attended, start_s, complete_s,
+                              complete_s + settings.after_point_s, rng)
     tracked = np.full_like(truth.directions, np.nan)
     watching = truth.times_s >= settings.look_at_toy_s  # before: Nico looks at the toy, not at her
     # The scene's clock runs through every frame of the episode, whatever is rendered in it, so
@@ -113,14 +116,17 @@ def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectCo
         else:
             frames = np.array([], dtype=int)  # nothing to track, no one to show it to
         scene.advance(int(frames[0]) if len(frames) else len(truth.times_s))
-        for frame in frames:
+
+        def pose(frame: int) -> None:
             robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[frame], start_s, retract_s, settings))
-            audience.person.face(truth.directions[frame])
-            if watching[frame] and track:
-                tracked[frame] = robot.track_head()
+
+        def show(frame: int, pose_now: np.ndarray) -> bool:
             if watcher is not None:
-                watcher.frame(robot, frame, bool(watching[frame]), tracked[frame])
-            scene.frame()
+                watcher.frame(robot, frame, bool(watching[frame]), pose_now)
+            return False
+
+        tracked = follow(robot, audience.person, truth.directions, frames=frames, tracking=watching & track,
+                         before=pose, after=show)
         if not track:  # the scene as the last frame leaves it
             robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[-1], start_s, retract_s, settings))
             audience.person.face(truth.directions[-1])
@@ -130,7 +136,7 @@ def point_for(robot: Robot, audience: Audience, table: Table, subject: SubjectCo
         scene.advance(len(truth.times_s))
     estimated = estimate_delay(truth.times_s, tracked, start_s, complete_s, audience.rest_speed_deg_s,
                                settings.box_filter_frames, jittery=settings.stillness == "learned")
-    return Episode(subject_index, split, toy, attended, toy_m, sighting.seen, truth.times_s,
+    return Episode(audience.index, split, toy, attended, toy_m, sighting.seen, truth.times_s,
                    tracked, truth.directions, start_s, complete_s, retract_s, truth.delay_s, estimated,
                    truth.turn_s, truth.peak_speed_deg_s)
 

@@ -24,7 +24,7 @@ from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
 from jattn.core.shares import even_shares
 from jattn.core.streams import CollectStreams
-from jattn.episodes.audience import Table, engage
+from jattn.episodes.audience import Audience, Table, engage
 from jattn.episodes.calibration import calibrate
 from jattn.episodes.robot_led import Episode, point_for
 from jattn.episodes.stillness import watch_still
@@ -107,7 +107,7 @@ def visit(config: Config, reach_model_arrays: dict[str, np.ndarray], only: list[
 def survey(config: Config, reach_model_arrays: dict[str, np.ndarray], gui: bool = False) -> Table:
     """Nico's survey of the table (a look at it, then each toy foveated), in a scene of its own."""
     with Scene(config.world, gui=gui, camera_seed=CollectStreams(config.run.seed).survey_camera) as scene:
-        robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
+        robot = Robot(scene, config.point, Arm.from_arrays(reach_model_arrays))
         robot.pose_arm(np.zeros(6))
         perceived = robot.perceive_toys()
         true = np.array([scene.true_toy_positions()[name] for name in config.world.toys])
@@ -136,10 +136,10 @@ def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table:
     streams = CollectStreams(seed)
     rng = streams.subject(index)
     with Scene(config.world, gui=gui, camera_seed=streams.subject_camera(index)) as scene:
-        robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
+        robot = Robot(scene, config.point, Arm.from_arrays(reach_model_arrays))
         robot.pose_arm(np.zeros(6))
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
-        audience = engage(robot, person, behaviour.seat(config.caregiver, subject))
+        audience = engage(robot, person, behaviour.seat(config.caregiver, subject), settings, subject, index)
         seat_m, eyes_m = audience.head_m, audience.eyes_m
         statistical, calibration = None, []
         if settings.perception == "statistical":
@@ -153,23 +153,22 @@ def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table:
         # Her sway while she sits still, from a generator of its own: the session's draws
         # (toys, responses) stay those of a robot with a fixed threshold.
         still_rng = streams.still(index)
-        audience = watch_still(robot, audience, still_rng, statistical)
+        audience = watch_still(robot, audience, settings, config.caregiver, still_rng, statistical)
         choice = None
         if settings.toy_choice == "uniform" and settings.stop == "fixed":  # the paper's protocol
-            episodes = [point(robot, audience, table, subject, config, rng, index, 0, statistical)
+            episodes = [point(robot, audience, table, rng, settings, config.caregiver, statistical=statistical)
                         for _ in range(settings.samples_per_subject)]
         else:
-            episodes, choice = _choose_and_point(robot, audience, table, subject, config, rng, index,
-                                                 statistical, point)
+            episodes, choice = _choose_and_point(robot, audience, table, config, rng, statistical, point)
         for _ in range(mixed_count):  # the mixed test set: toys at random, whatever the policy
-            episodes.append(point(robot, audience, table, subject, config, rng, index, 1, statistical))
+            episodes.append(point(robot, audience, table, rng, settings, config.caregiver, split=1,
+                                  statistical=statistical))
         return _Visit(episodes, seat_m, eyes_m, calibration, audience.rest_speed_deg_s,
                       audience.still_speeds_deg_s, choice, robot.face.searches)
 
 
-def _choose_and_point(robot: Robot, audience, table: Table, subject: SubjectConfig, config: Config,
-                      rng: np.random.Generator, index: int, statistical, point: PointFor
-                      ) -> tuple[list[Episode], dict]:
+def _choose_and_point(robot: Robot, audience: Audience, table: Table, config: Config, rng: np.random.Generator,
+                      statistical, point: PointFor) -> tuple[list[Episode], dict]:
     """Her own set with ``collect.toy_choice`` and ``collect.stop``: each toy chosen from Nico's
     samples so far (its tracked pose ``extraction_delay_s`` after the arm stops, the recorded
     position, the toy it pointed at), until the stopping rule says enough."""
@@ -177,13 +176,14 @@ def _choose_and_point(robot: Robot, audience, table: Table, subject: SubjectConf
     own: list[Episode] = []
 
     def point_at(toy: int) -> tuple[np.ndarray, np.ndarray]:
-        episode = point(robot, audience, table, subject, config, rng, index, 0, statistical, toy=toy)
+        episode = point(robot, audience, table, rng, settings, config.caregiver, statistical=statistical,
+                        toy=toy)
         own.append(episode)
         return episode.pose_at(episode.complete_s + settings.extraction_delay_s), episode.toy_position_m
 
     chosen = collect(point_at, settings.toy_choice, settings.stop, settings.samples_per_subject,
                      settings.choice, np.array(table.perceived_m),
-                     CollectStreams(config.run.seed).toy_choice(index))
+                     CollectStreams(config.run.seed).toy_choice(audience.index))
     think_ms = 1000 * np.array(chosen.think_s or [0.0])
     return own, {"samples": len(own), "reason": chosen.stop_reason, "estimated_accuracy": chosen.stop_estimate,
                  "think_ms_median": float(np.median(think_ms)), "think_ms_max": float(think_ms.max())}

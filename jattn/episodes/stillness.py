@@ -8,7 +8,7 @@ swaying, seen through its tracker, jitter and all -- and takes the mean of the s
 measures plus ``collect.rest_speed_sds`` of its sd. With ``collect.stillness: fixed`` it
 watches nothing and uses ``collect.rest_speed_deg_s``.
 
-Nothing here reads the world's parameters: the speeds are what Nico's tracker reported
+Nothing here reads her response model: the speeds are what Nico's tracker reported
 (rendered, or drawn from the statistical tracker model in that mode), and she is not yet
 responding to anything, so her latencies, dwells and turns cannot enter.
 """
@@ -19,10 +19,12 @@ import dataclasses
 
 import numpy as np
 
+from jattn.config import CaregiverConfig, CollectConfig
 from jattn.core.errors import InputError
 from jattn.core.geometry import unit
 from jattn.core.timing import FRAME_S
 from jattn.episodes.audience import Audience
+from jattn.episodes.tracking import follow
 from jattn.learning.social_delay import smoothed_speed_deg_s
 from jattn.perception.tracker_model import TrackerModel
 from jattn.robot.robot import Robot
@@ -31,30 +33,26 @@ from jattn.world import sway
 MIN_SPEEDS = 10  # fewer measured speeds than this give no threshold worth the name
 
 
-def watch_still(robot: Robot, audience: Audience, rng: np.random.Generator,
-                statistical: tuple[TrackerModel, np.random.Generator] | None = None) -> Audience:
+def watch_still(robot: Robot, audience: Audience, settings: CollectConfig, caregiver: CaregiverConfig,
+                rng: np.random.Generator, statistical: tuple[TrackerModel, np.random.Generator] | None = None
+                ) -> Audience:
     """``audience`` with Nico's threshold for her (``rest_speed_deg_s``, deg/s) and the speeds it
-    was learned from. ``rng``: her sway while she sits still; ``statistical``: her poses drawn
-    from this tracker model (with its generator) instead of tracked in rendered images.
+    was learned from (``settings``: the ``collect`` section; ``caregiver``: her sway). ``rng``:
+    her sway while she sits still; ``statistical``: her poses drawn from this tracker model
+    (with its generator) instead of tracked in rendered images.
 
     Raises:
         InputError: Nico lost her too often to measure how still she is.
     """
-    settings = robot.config.collect
     if settings.stillness == "fixed":
         return audience  # engage set the fixed threshold
     frames = int(round(settings.still_watch_s / FRAME_S))
     neutral = unit(audience.eyes_m - audience.head_m)
     truth = np.repeat(neutral[None], frames, axis=0)
-    if sway.sway_on(robot.config.caregiver):
-        truth = sway.apply(truth, sway.path_rad(robot.config.caregiver, frames, rng))
+    if sway.sway_on(caregiver):
+        truth = sway.apply(truth, sway.path_rad(caregiver, frames, rng))
     if statistical is None:
-        robot.look_at(audience.face_m)
-        tracked = np.empty_like(truth)
-        for k, direction in enumerate(truth):
-            audience.person.face(direction)
-            tracked[k] = robot.track_head()
-            robot.scene.frame()
+        tracked = follow(robot, audience.person, truth, look_at_m=audience.face_m)
         audience.person.face(neutral)
     else:
         tracker, noise = statistical

@@ -39,10 +39,11 @@ def calibrate_people(config: Config, subjects: list[SubjectConfig], noise: np.ra
     samples: list[tuple[int, int, np.ndarray, np.ndarray]] = []
     lengths_s: list[float] = []
 
-    def point(robot: Robot, audience: Audience, table: Table, index: int, tracker: TrackerModel) -> None:
+    def point(robot: Robot, audience: Audience, table: Table, tracker: TrackerModel) -> None:
+        index = audience.index
         for turn in range(each):
-            episode = point_for(robot, audience, table, subjects[index], config, rng, index, 0,
-                                (tracker, noise))
+            episode = point_for(robot, audience, table, rng, config.collect, config.caregiver,
+                                statistical=(tracker, noise))
             pose = episode.pose_at(episode.complete_s + config.collect.extraction_delay_s)
             samples.append((turn * len(subjects) + index, index, pose, episode.toy_position_m))
             lengths_s.append(len(episode.times_s) * FRAME_S)
@@ -55,16 +56,16 @@ def calibrate_people(config: Config, subjects: list[SubjectConfig], noise: np.ra
 
 def visit_people(config: Config, subjects: list[SubjectConfig], noise: np.random.Generator,
                  reach_model: dict[str, np.ndarray],
-                 visit: Callable[[Robot, Audience, Table, int, TrackerModel], None],
+                 visit: Callable[[Robot, Audience, Table, TrackerModel], None],
                  camera_seed: tuple[int, str]) -> People:
     """Render the survey and, per caregiver in turn, engage her, calibrate the statistical
     tracker on her (the only rendering) and learn how still she looks (``episodes/stillness``);
-    then ``visit(robot, audience, table, index, tracker)`` while she sits there (e.g. Nico
+    then ``visit(robot, audience, table, tracker)`` while she sits there (e.g. Nico
     points for her). The people. ``camera_seed``: the noise of Nico's camera."""
     with Visits(config, subjects, noise, reach_model, camera_seed) as visits:
         for index in range(len(subjects)):
             audience, tracker = visits.engage(index)
-            visit(visits.robot, audience, visits.table, index, tracker)
+            visit(visits.robot, audience, visits.table, tracker)
         return visits.people()
 
 
@@ -79,7 +80,7 @@ class Visits:
         self.config, self.subjects, self.noise, self.calibrate = config, subjects, noise, calibrate
         self.scene = Scene(config.world, camera_seed=camera_seed).__enter__()
         try:
-            robot = Robot(self.scene, config, Arm.from_arrays(reach_model))
+            robot = Robot(self.scene, config.point, Arm.from_arrays(reach_model))
             robot.pose_arm(np.zeros(6))
             self.perceived = np.array(robot.perceive_toys())
             self.true = np.array([self.scene.true_toy_positions()[name] for name in config.world.toys])
@@ -95,14 +96,15 @@ class Visits:
     def engage(self, index: int) -> tuple[Audience, TrackerModel | None]:
         if index != len(self.heads):
             raise ValueError(f"caregivers are visited in order: {len(self.heads)} next, not {index}")
-        settings = self.config.collect
-        audience = engage(self.robot, self.person, behaviour.seat(self.config.caregiver, self.subjects[index]))
+        settings, subject = self.config.collect, self.subjects[index]
+        audience = engage(self.robot, self.person, behaviour.seat(self.config.caregiver, subject), settings,
+                          subject, index)
         tracker = None
         if self.calibrate:
             tracker, _, _ = calibrate(self.robot, audience, self.table, settings.calibration_frames,
                                       settings.calibration_neighbours, self.noise)
         statistical = (tracker, self.noise) if tracker is not None else None
-        audience = watch_still(self.robot, audience, self.noise, statistical)
+        audience = watch_still(self.robot, audience, settings, self.config.caregiver, self.noise, statistical)
         self.heads.append(audience.head_m)
         self.eyes.append(audience.eyes_m)
         self.faces.append(audience.face_m)

@@ -20,10 +20,10 @@ import numpy as np
 from joblib import Parallel, delayed
 
 from jattn.artifacts.rbfn import MIXED
-from jattn.config import Config, SubjectConfig
+from jattn.config import Config
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
-from jattn.core.seeding import generator
+from jattn.core.streams import closed_loop_trials
 from jattn.episodes.audience import Audience, engage
 from jattn.episodes.caregiver_led import watch_her
 from jattn.episodes.robot_led import Watcher
@@ -54,7 +54,7 @@ def run(config: Config, arrays: dict[str, np.ndarray], networks: dict[str, RBFNe
         progress: Progress = no_progress) -> list[Trial]:
     """``trials_per_subject`` trials with each subject of a headpose artifact's ``arrays``,
     subject k answered by ``networks[name_k]`` (and, beside it, by ``networks[MIXED]``). Each
-    subject sits in a scene of her own with generators of her own (``evaluate/closed-loop/k``),
+    subject sits in a scene of her own with generators of her own (``core/streams.closed_loop_trials``),
     so subjects run in ``jobs`` processes with the same trials as in one."""
     names = [str(name) for name in arrays["subject_names"]]
     trials: list[Trial] = []
@@ -72,27 +72,26 @@ def _subject_trials(config: Config, arrays: dict[str, np.ndarray],
                     networks: tuple[RBFNetworkRegressor, RBFNetworkRegressor],
                     reach_model_arrays: dict[str, np.ndarray], k: int, count: int) -> list[Trial]:
     """Subject ``k``'s trials, in a scene of her own."""
-    purpose = f"evaluate/closed-loop/{k}"
-    rng = generator(config.run.seed, purpose)
-    with Scene(config.world, camera_seed=(config.run.seed, purpose)) as scene:
-        robot = Robot(scene, config, Arm.from_arrays(reach_model_arrays))
+    rng, camera_seed = closed_loop_trials(config.run.seed, k)
+    with Scene(config.world, camera_seed=camera_seed) as scene:
+        robot = Robot(scene, config.point, Arm.from_arrays(reach_model_arrays))
         shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
         subject = behaviour.subject_from_arrays(arrays, k)
-        audience = engage(robot, person, arrays["subject_seat_m"][k])
-        return [trial(robot, audience, subject, k, networks, arrays["toy_perceived_m"], arrays["toy_true_m"],
-                      shoulder, config, rng)[0] for _ in range(count)]
+        audience = engage(robot, person, arrays["subject_seat_m"][k], config.collect, subject, k)
+        return [trial(robot, audience, networks, arrays["toy_perceived_m"], arrays["toy_true_m"], shoulder,
+                      config, rng)[0] for _ in range(count)]
 
 
-def trial(robot: Robot, audience: Audience, subject: SubjectConfig, k: int,
-          networks: tuple[RBFNetworkRegressor, RBFNetworkRegressor], toys_perceived: np.ndarray,
-          toys_true: np.ndarray, shoulder_m: np.ndarray, config: Config, rng: np.random.Generator,
-          watcher: Watcher | None = None) -> tuple[Trial, ReachResult | None]:
-    """One trial with subject ``k`` (``networks``: hers, then the mixed one); the trial and Nico's
-    point (None if her head never settled). ``watcher`` is shown Nico watching her."""
+def trial(robot: Robot, audience: Audience, networks: tuple[RBFNetworkRegressor, RBFNetworkRegressor],
+          toys_perceived: np.ndarray, toys_true: np.ndarray, shoulder_m: np.ndarray, config: Config,
+          rng: np.random.Generator, watcher: Watcher | None = None) -> tuple[Trial, ReachResult | None]:
+    """One trial with the subject of ``audience`` (``networks``: hers, then the mixed one); the
+    trial and Nico's point (None if her head never settled). ``watcher`` is shown Nico watching her."""
+    k = audience.index
     robot.pose_arm(robot.rest_rad)
     toy = int(rng.integers(len(toys_true)))
-    seen = watch_her(robot, audience, subject, toys_true[toy], config, rng, watcher)
+    seen = watch_her(robot, audience, toys_true[toy], config.evaluate, config.caregiver, rng, watcher)
     if seen.pose is None:
         robot.look_at(audience.face_m)
         return Trial(k, toy, -1, -1, -1, np.nan, np.full(3, np.nan), seen.true_pose, np.nan), None

@@ -22,7 +22,7 @@ def render(config: Config, figures_dir: Path) -> list[Path]:
     """Render the configured pose and write PNGs to ``figures_dir``; returns their paths."""
     settings, world = config.render, config.world
     with Scene(world, camera_seed=(config.run.seed, "render")) as scene:
-        robot = Robot(scene, config)
+        robot = Robot(scene, config.point)
         robot.look(Gaze.of(settings.gaze))
         robot.pose_arm(np.radians(settings.arm_deg))
         size = (settings.width_px, settings.height_px)

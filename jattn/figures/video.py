@@ -263,13 +263,13 @@ def _closed_loop(config: Config, arrays: dict[str, np.ndarray], reach_model: Art
     camera = Camera(config, perceived, -1, "")
     rng, camera_seed = closed_loop_film(config.run.seed, name)
     with Scene(config.world, gui=gui, camera_seed=camera_seed) as scene:
-        robot = Robot(scene, config, Arm.from_arrays(reach_model.arrays))
+        robot = Robot(scene, config.point, Arm.from_arrays(reach_model.arrays))
         shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
         person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
-        audience = engage(robot, person, arrays["subject_seat_m"][index])
-        subject = behaviour.subject_from_arrays(arrays, index)
-        outcome, point = trial(robot, audience, subject, index, (networks[name], networks[MIXED]), perceived,
-                               true, shoulder, config, rng, camera)
+        audience = engage(robot, person, arrays["subject_seat_m"][index], config.collect,
+                          behaviour.subject_from_arrays(arrays, index), index)
+        outcome, point = trial(robot, audience, (networks[name], networks[MIXED]), perceived, true, shoulder,
+                               config, rng, camera)
         if point is not None:  # Nico looks at the toy it read and points at it
             robot.look_at(perceived[outcome.selected])
             camera.chosen, camera.chosen_label = outcome.selected, "Nico reads: this toy"

@@ -10,17 +10,15 @@ invalidates the windows: ``lose`` says so, and the next ``track`` finds her afre
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from jattn.perception.camera import PinholeCamera
 from jattn.perception.headpose import WINDOW_PX, HeadPose, estimate_head_pose, find_headset
 from jattn.perception.stereo import triangulate
-
-if TYPE_CHECKING:
-    from jattn.robot.robot import Robot
+from jattn.world.scene import Scene
 
 EYES = ("left", "right")
 MAX_STEREO_ERROR_PX = 3.0  # a left/right match worse than this is not the same headset
@@ -41,11 +39,12 @@ class Look:
 
 
 class FaceTracker:
-    """The face tracker of one ``Robot``; ``searches`` counts whole-image searches, ``looks``
-    holds the last frame's window and fit per eye that tracked."""
+    """The face tracker of Nico's eyes in ``scene``, seen through ``cameras()`` (both eyes' camera
+    models as the head is turned now); ``searches`` counts whole-image searches, ``looks`` holds
+    the last frame's window and fit per eye that tracked."""
 
-    def __init__(self, robot: Robot):
-        self.robot = robot
+    def __init__(self, scene: Scene, cameras: Callable[[], tuple[PinholeCamera, PinholeCamera]]):
+        self.scene, self.cameras = scene, cameras
         self.windows: dict[str, _Window] = {}
         self.searches = 0
         self.looks: dict[str, Look] = {}
@@ -59,8 +58,8 @@ class FaceTracker:
         windows to track it in, or None if both eyes do not see it."""
         self.searches += 1
         self.windows = {}
-        cameras = self.robot.cameras()
-        found = [find_headset(image) for image in self.robot.eye_images()]
+        cameras = self.cameras()
+        found = [find_headset(self.scene.render_view(self.scene.eye_view(side))) for side in EYES]
         if any(uv is None for uv in found):
             return None
         points, errors = triangulate(cameras[0], cameras[1], found[0], found[1])
@@ -76,8 +75,8 @@ class FaceTracker:
         self.looks = {}
         if not self.windows and self.find() is None:
             return np.full(3, np.nan)
-        scene, found = self.robot.scene, []
-        for side, camera in zip(EYES, self.robot.cameras(), strict=True):
+        scene, found = self.scene, []
+        for side, camera in zip(EYES, self.cameras(), strict=True):
             window = self.windows.get(side)
             if window is None:
                 continue

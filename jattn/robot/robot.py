@@ -1,9 +1,11 @@
 """Nico: one object for its body in the scene, its eyes and its learned arm (robot frame, m, rad).
 
-Every stage that needs Nico builds a ``Robot`` from a scene, the config and (once
-it has learned one) the reach model; what Nico does -- look, see its hand or a
-toy, reach or point with or without watching its hand, find and track a face --
-is a method here, written once. Nothing here reads the simulator's ground truth.
+Every stage that needs Nico builds a ``Robot`` from a scene (its ``world`` section: Nico's body,
+hand marker and toys), the ``point`` section (its arm at rest, its eyes while reaching, how it
+looks at the table, the controller) and, once it has learned one, the reach model; what Nico
+does -- look, see its hand or a toy, reach or point with or without watching its hand, find and
+track a face -- is a method here, written once. What else a method reads is its argument.
+Nothing here reads the simulator's ground truth.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jattn.config import Config, ToyConfig
+from jattn.config import BabbleConfig, GazeConfig, PointConfig, ToyConfig
 from jattn.core.errors import InputError
 from jattn.learning.forward_model import ForwardModel, model_from_arrays
 from jattn.learning.reaching import ReachResult, reach
@@ -50,12 +52,13 @@ class Arm:
 class Robot:
     """Nico in ``scene``. ``arm`` is needed to reach and point, not to babble or look."""
 
-    def __init__(self, scene: Scene, config: Config, arm: Arm | None = None):
-        self.scene, self.config, self.arm = scene, config, arm
-        self.rest_rad = np.radians(config.point.start_deg)  # the arm resting, bent, in front
+    def __init__(self, scene: Scene, point: PointConfig, arm: Arm | None = None):
+        self.scene, self.point, self.arm = scene, point, arm
+        self.world = scene.config  # its body, hand marker and toys
+        self.rest_rad = np.radians(point.start_deg)  # the arm resting, bent, in front
         # Reaching and watching: eyes pitched down, the neck does the rest (``look_at``).
-        self.base_gaze = Gaze().turned(eye_pitch=config.point.eye_pitch_deg)
-        self.face = FaceTracker(self)
+        self.base_gaze = Gaze().turned(eye_pitch=point.eye_pitch_deg)
+        self.face = FaceTracker(scene, self.cameras)
         self._cameras: tuple[tuple, tuple[PinholeCamera, ...]] | None = None  # (eye views, their cameras)
 
     # --- looking and seeing ----------------------------------------------------------------
@@ -70,12 +73,12 @@ class Robot:
         self.face.lose()
         return look_at(self.scene, target_m, self.base_gaze)
 
-    def babbling_looks(self) -> list[tuple[PinholeCamera, PinholeCamera]]:
+    def babbling_looks(self, babble: BabbleConfig) -> list[tuple[PinholeCamera, PinholeCamera]]:
         """Look through babbling's looks in turn (``babble.gaze``, then ``search_gazes``); each
         look's cameras. The head stays at the last look -- which matters to anyone drawing arm
         poses next: whether a pose collides depends on where the head is."""
         looks = []
-        for gaze in (self.config.babble.gaze, *self.config.babble.search_gazes):
+        for gaze in (babble.gaze, *babble.search_gazes):
             self.look(Gaze.of(gaze))
             looks.append(self.cameras())
         return looks
@@ -142,7 +145,7 @@ class Robot:
         """Where the eyes see Nico's own (configured) hand, as it is posed now (in ``images``,
         else rendered now; with ``near_m``, where Nico's forward model expects it, first in a
         window around that)."""
-        marker, arm = self.config.world.hand_marker, self.config.world.arm
+        marker, arm = self.world.hand_marker, self.world.arm
         rgb = marker.right_rgb if arm == "right" else marker.left_rgb
         if images is None and near_m is not None:
             return self.see_ball(rgb, marker.radius_m, near_m)
@@ -155,8 +158,8 @@ class Robot:
             InputError: a toy that Nico cannot see (a config problem: toys off the table or hidden).
         """
         positions = []
-        for name, toy in self.config.world.toys.items():
-            self.look(Gaze.of(self.config.point.table_gaze))
+        for name, toy in self.world.toys.items():
+            self.look(Gaze.of(self.point.table_gaze))
             first = self._see_toy(toy)
             if not first.seen:
                 raise InputError(f"world.toys.{name}: Nico cannot see this toy ({first.reason}) when "
@@ -169,7 +172,7 @@ class Robot:
     def locate_toy(self, index: int, near_m: np.ndarray) -> Sighting:
         """Look at toy ``index`` where it was last seen (``near_m``) and locate it by stereo."""
         self.look_at(near_m)
-        return self._see_toy(list(self.config.world.toys.values())[index], near_m)
+        return self._see_toy(list(self.world.toys.values())[index], near_m)
 
     def _see_toy(self, toy: ToyConfig, near_m: np.ndarray | None = None) -> Sighting:
         return self.see_ball(toy.rgb, toy.radius_m, near_m)
@@ -190,7 +193,7 @@ class Robot:
             raise ValueError("this Robot has no learned arm to reach with")
         start = self.rest_rad if start_rad is None else start_rad
         return reach(self.arm.model, target_m, start, self.arm.lower_rad, self.arm.upper_rad,
-                     self._mover(seeing, paced), self.config.point.controller)
+                     self._mover(seeing, paced), self.point.controller)
 
     def _mover(self, seeing: bool, paced: bool) -> Callable[[np.ndarray], np.ndarray | None]:
         """The controller's ``move``: pose the arm, and return the hand if watched and seen."""
@@ -205,10 +208,10 @@ class Robot:
 
     # --- a face ------------------------------------------------------------------------------
 
-    def find_face(self) -> np.ndarray | None:
-        """Look where a person sits across the table (``collect.face_search_gaze``), find the
-        headset in the whole images and look at it; where it is (robot frame, m), or None."""
-        self.look(Gaze.of(self.config.collect.face_search_gaze))
+    def find_face(self, search_gaze: GazeConfig) -> np.ndarray | None:
+        """Look where a person sits across the table (``search_gaze``: ``collect.face_search_gaze``),
+        find the headset in the whole images and look at it; where it is (robot frame, m), or None."""
+        self.look(Gaze.of(search_gaze))
         found = self.face.find()
         if found is not None:
             self.look_at(found)

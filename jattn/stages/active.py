@@ -38,12 +38,15 @@ from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
 from jattn.core.streams import ActiveStreams
 from jattn.core.timing import FRAME_S
+from jattn.episodes.audience import Audience, Table
 from jattn.episodes.people import rest_poses
 from jattn.episodes.robot_led import point_for
 from jattn.episodes.visits import visit_people
 from jattn.evaluation.intervals import crossings, factor_summary, level_summary
 from jattn.learning.active import ActiveLearner
 from jattn.learning.toy_choice import Collection, collect
+from jattn.perception.tracker_model import TrackerModel
+from jattn.robot.robot import Robot
 
 REASONS = ("target", "no gain", "budget")  # stop_reason_* codes
 
@@ -76,9 +79,9 @@ def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> d
     collected: dict[str, list[Collection]] = {policy: [] for policy in settings.policies}
     point_s: dict[str, list[list[float]]] = {policy: [] for policy in settings.policies}
 
-    def visit(robot, audience, table, index, tracker) -> None:
+    def visit(robot: Robot, audience: Audience, table: Table, tracker: TrackerModel) -> None:
         for policy in settings.policies:
-            run, lengths = _collect(config, seed, policy, robot, audience, table, index, tracker)
+            run, lengths = _collect(config, seed, policy, robot, audience, table, tracker)
             collected[policy].append(run)
             point_s[policy].append(lengths)
 
@@ -113,18 +116,18 @@ def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> d
     return out
 
 
-def _collect(config: Config, seed: int, policy: str, robot, audience, table, index: int, tracker
-             ) -> tuple[Collection, list[float]]:
+def _collect(config: Config, seed: int, policy: str, robot: Robot, audience: Audience, table: Table,
+             tracker: TrackerModel) -> tuple[Collection, list[float]]:
     """Her ``active.budget`` points by ``policy``, the stop recorded on the way, and how long each
     point lasted (s of her time). The world's draws (sightings, responses) and the tracker's
     noise start alike for every policy."""
-    subject = list(config.caregiver.subjects.values())[index]
-    streams = ActiveStreams(seed)
+    index, streams = audience.index, ActiveStreams(seed)
     world, noise = streams.world(index), streams.tracker(index)
     point_s: list[float] = []
 
     def point(toy: int) -> tuple[np.ndarray, np.ndarray]:
-        episode = point_for(robot, audience, table, subject, config, world, index, 0, (tracker, noise), toy=toy)
+        episode = point_for(robot, audience, table, world, config.collect, config.caregiver,
+                            statistical=(tracker, noise), toy=toy)
         # The whole episode, as collect-headpose counts it: the next point begins after her response.
         point_s.append(float(episode.times_s[-1] + FRAME_S))
         return episode.pose_at(episode.complete_s + config.collect.extraction_delay_s), episode.toy_position_m

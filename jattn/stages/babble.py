@@ -27,7 +27,7 @@ def run(config: Config, gui: bool = False, progress: Progress = no_progress
     settings = config.babble
     start = time.perf_counter()
     with Scene(config.world, gui=gui, camera_seed=(config.run.seed, "babble")) as scene:
-        record = babble(Robot(scene, config), settings, generator(config.run.seed, "babble"), progress)
+        record = babble(Robot(scene, config.point), settings, generator(config.run.seed, "babble"), progress)
     elapsed = time.perf_counter() - start
     perceived_m, truth_m = np.array(record.hand_seen_m), np.array(record.hand_true_m)
     partial = np.array(record.from_rim, dtype=bool)

@@ -65,7 +65,7 @@ def run(config: Config, reach_model: Artifact, progress: Progress = no_progress,
     records: list[_Record] = []
     peer_error_mm, peer_s = [], []
     with Scene(config.world, gui=gui, camera_seed=(config.run.seed, "point")) as scene:
-        robot = Robot(scene, config, arm)
+        robot = Robot(scene, config.point, arm)
         shoulder = scene.true_link_position(f"{config.world.arm}_shoulder_link")
         robot.pose_arm(np.zeros(6))  # arm hanging at rest, out of the way, while Nico looks
         toy_positions = robot.perceive_toys()

@@ -44,7 +44,7 @@ def run(config: Config, jobs: int | None = None,
     lower, upper = babble_ranges_rad(config.babble, arm_joints(config.world.arm))
     rng = generator(config.run.seed, "reach-curve")
     with Scene(config.world) as scene:  # scored as train-reach scores: the head at the last look
-        Robot(scene, config).babbling_looks()
+        Robot(scene, config.point).babbling_looks(config.babble)
         fresh, fresh_truth = random_poses(scene, config.forward_model.fresh_poses, lower, upper, rng)
         _, targets = random_poses(scene, settings.reach_targets, lower, upper, rng)
     jobs = min(jobs or min(2, os.cpu_count() or 1), settings.seeds)
@@ -72,7 +72,7 @@ def _seed_row(config: Config, budgets: np.ndarray, seed_index: int, fresh: tuple
     rng, camera_seed = reach_curve_seed(config.run.seed, seed_index)
     row = {key: np.zeros(len(budgets)) for key in ERRORS}
     with Scene(config.world, camera_seed=camera_seed) as scene:
-        robot = Robot(scene, config)
+        robot = Robot(scene, config.point)
         for column, budget in enumerate(budgets):
             angles, hands = np.array(data.joint_angles[:budget]), np.array(data.hand_seen_m[:budget])
             robot.arm = Arm(_fit(angles, hands, Scaling.fit_range(lower, upper), config, rng), lower, upper)
@@ -87,7 +87,7 @@ def _babble(config: Config, samples: int, seed: int) -> Babbling:
     """What ``jattn babble --seed`` would record: ``samples`` babbled in a scene of their own (as
     every babbling starts: whether an arm pose collides depends on where the head is)."""
     with Scene(config.world, camera_seed=(seed, "babble")) as scene:
-        return babble(Robot(scene, config), dataclasses.replace(config.babble, samples=samples),
+        return babble(Robot(scene, config.point), dataclasses.replace(config.babble, samples=samples),
                       generator(seed, "babble"))
 
 

@@ -119,7 +119,7 @@ def _score_on_simulator(config: Config, model: ForwardModel, lower: np.ndarray, 
     many with the elbow near straight (as pointing ends). Scoring only."""
     count = config.forward_model.fresh_poses
     with Scene(config.world) as scene:
-        looks = Robot(scene, config).babbling_looks()
+        looks = Robot(scene, config.point).babbling_looks(config.babble)
         fresh, truth = random_poses(scene, count, lower, upper, rng)
         stretched, stretched_truth = random_poses(scene, count, lower, upper, rng,
                                                   np.radians(config.babble.extended_elbow_deg))

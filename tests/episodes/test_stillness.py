@@ -29,11 +29,12 @@ def _with(config, noise=None, sway_sd_deg=None, stillness=None):
 def _watch(config, statistical=None):
     """Nico's threshold and the per-frame jitter of what it tracked (deg), and the frames it took."""
     with Scene(config.world, camera_seed=(0, "test")) as scene:
-        robot = Robot(scene, config)
+        robot = Robot(scene, config.point)
         robot.pose_arm(robot.rest_rad)
-        audience = engage(robot, scene.add_caregiver(SEAT), SEAT)
+        audience = engage(robot, scene.add_caregiver(SEAT), SEAT, config.collect)
         start = scene.frames
-        watched = watch_still(robot, audience, np.random.default_rng(0), statistical)
+        watched = watch_still(robot, audience, config.collect, config.caregiver, np.random.default_rng(0),
+                              statistical)
         return watched, scene.frames - start
 
 
@@ -56,9 +57,9 @@ def test_the_trackers_jitter_grows_with_the_camera_noise(ci_config):
     for noise in (0.0, 0.5, 1.0, 2.0):
         config = _with(ci_config, noise=noise, sway_sd_deg=0.0)
         with Scene(config.world, camera_seed=(0, "test")) as scene:
-            robot = Robot(scene, config)
+            robot = Robot(scene, config.point)
             robot.pose_arm(robot.rest_rad)
-            engage(robot, scene.add_caregiver(SEAT), SEAT)
+            engage(robot, scene.add_caregiver(SEAT), SEAT, config.collect)
             tracked = []
             for _ in range(40):
                 tracked.append(robot.track_head())

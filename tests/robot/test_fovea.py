@@ -16,7 +16,7 @@ def ideal_nico(ci_config):
     """Nico with the camera sensor off: a window's pixels are the crop of the whole image's."""
     config = ci_config.__class__(**{**ci_config.__dict__, "world": ideal_camera(ci_config.world)})
     with Scene(config.world) as scene:
-        yield Robot(scene, config)
+        yield Robot(scene, config.point)
 
 
 def test_a_foveated_toy_is_where_the_whole_images_put_it(ideal_nico, ci_config, monkeypatch):

@@ -58,7 +58,7 @@ def test_babbling_looks_around_for_a_hand_the_first_look_misses():
     """The arm stretched across the body: out of the first look's view, found by a search look."""
     config = load_config(DEFAULT_CONFIG)
     with Scene(config.world, camera_seed=(0, "test")) as scene:
-        robot = Robot(scene, config)
+        robot = Robot(scene, config.point)
         robot.pose_arm(np.radians([75.0, -40.0, 0.0, 5.0, 0.0, 0.0]))
         first_only, _, missed = look_for_hand(robot, (Gaze.of(config.babble.gaze),))
         assert not first_only.seen and missed == [first_only.reason]

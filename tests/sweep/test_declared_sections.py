@@ -45,7 +45,7 @@ SHRINK = {
 }
 
 # Sections a stage (or its figures) reads without using them, and the keys it reads there:
-# ``Robot(scene, config)`` takes the arm's rest pose and the eyes' pitch for reaching (``point``)
+# ``Robot(scene, config.point)`` takes the arm's rest pose and the eyes' pitch for reaching (``point``)
 # when it is made, also in the stages and drawings that never reach. Each is checked to be unused:
 # the output is the same with those keys changed.
 _ROBOT = {"point": {"start_deg": "[0.0, 0.0, 0.0, 30.0, 0.0, 0.0]", "eye_pitch_deg": "-5.0"}}
