@@ -5,8 +5,8 @@ reinforcement learner (not a test; optional: needs the ``rl`` extra, which pulls
     OMP_NUM_THREADS=1 .venv/bin/python benchmarks/bench_sb3.py [--config configs/ci.yaml] [--seed 0]
         [--steps N] [--algorithm dqn|ppo]
 
-Needs runs/<run.name>/reach_model.npz (``jattn train-reach``). One seed's world of the learner
-race, mixed setting (the caregivers in turn, one session of ``learners.rl_session_steps`` frames
+Needs runs/<run.name>/reach_model.npz (``jattn train-reach``). One seed's course of the learner
+race, mixed setting (the caregivers in turn, one session of ``learners.reinforcement_session_steps`` frames
 each): SB3's DQN (``MultiInputPolicy`` on the Dict observation) or PPO trains for ``--steps`` env
 steps (default: the race's last mixed reinforcement checkpoint). At each of the race's checkpoints
 ``learners.reinforcement_checkpoints`` up to ``--steps`` (and at ``--steps``) it is scored on the
@@ -76,9 +76,9 @@ def ppo_settings(steps: int, discount: float) -> dict:
     }
 
 
-def test_observations(world: Course, toys: int) -> tuple[dict, np.ndarray]:
+def test_observations(course: Course, toys: int) -> tuple[dict, np.ndarray]:
     """The batch "Nico looks at her with this head pose" for each test pose, and which are lost."""
-    poses = world.test_poses
+    poses = course.test_poses
     lost = ~np.all(np.isfinite(poses), axis=1)
     return {"fovea": np.zeros(len(poses), dtype=np.int64),
             "head_pose": np.where(lost[:, None], 0.0, np.clip(np.nan_to_num(poses), -1.0, 1.0)),
@@ -101,10 +101,10 @@ class Checkpoints(BaseCallback):
     """Scores the agent at each checkpoint and counts her gaze events (the sessions' ``events`` at
     their ends, plus the current session's), as the race counts them."""
 
-    def __init__(self, steps: list[int], world: Course, toys: int, seed: int):
+    def __init__(self, steps: list[int], course: Course, toys: int, seed: int):
         super().__init__()
-        self.steps, self.world, self.seed = steps, world, seed
-        self.observations, self.lost = test_observations(world, toys)
+        self.steps, self.course, self.seed = steps, course, seed
+        self.observations, self.lost = test_observations(course, toys)
         self.finished_events, self.rows = 0, []
 
     def _on_step(self) -> bool:
@@ -117,7 +117,7 @@ class Checkpoints(BaseCallback):
             self.finished_events = events
         if self.num_timesteps in self.steps:
             named = name_toys(self.model, self.observations, self.lost)
-            accuracy = float(np.mean(named == self.world.test_toys))
+            accuracy = float(np.mean(named == self.course.test_toys))
             self.rows.append({"steps": self.num_timesteps, "events": int(events), "sb3_accuracy": accuracy})
         return True
 
@@ -136,18 +136,18 @@ def main() -> None:
     env = gymnasium.make("jattn/GazeFollowing-v0", config=args.config)  # setting="mixed"
     env.reset(seed=args.seed)
     raw = env.unwrapped
-    config, world, toys = raw.config, raw.course, raw.toys
+    config, course, toys = raw.config, raw.course, raw.toys
     race = list(config.learners.reinforcement_checkpoints)
     steps = args.steps or race[-1]
     checkpoints = sorted({step for step in race if step <= steps} | {steps})
 
-    # The project's learner on the same world, sessions and checkpoints.
+    # The project's learner on the same course, sessions and checkpoints.
     item = registry.entry("reinforcement")
     parameters = registry.chosen(config)[item.name]
-    curve = run_race(item, config, world, parameters, "mixed", steps=tuple(checkpoints))
+    curve = run_race(item, config, course, parameters, "mixed", steps=tuple(checkpoints))
     project, project_events = curve.accuracy, curve.events
 
-    # seed=: SB3 seeds the vec env, whose first reset is reset(seed=args.seed): the same world,
+    # seed=: SB3 seeds the vec env, whose first reset is reset(seed=args.seed): the same course,
     # from its first session (checked in the callback).
     if args.algorithm == "dqn":
         settings = dqn_settings(steps, parameters.discount)
@@ -155,7 +155,7 @@ def main() -> None:
     else:
         settings = ppo_settings(steps, parameters.discount)
         model = PPO("MultiInputPolicy", env, seed=args.seed, device="cpu", verbose=0, **settings)
-    callback = Checkpoints(checkpoints, world, toys, args.seed)
+    callback = Checkpoints(checkpoints, course, toys, args.seed)
     trained = time.perf_counter()
     model.learn(total_timesteps=steps, callback=callback)
     train_s = time.perf_counter() - trained
@@ -168,7 +168,7 @@ def main() -> None:
         row["project_accuracy"] = float(ours)
     wall_s = time.perf_counter() - began
     name = args.algorithm.upper()
-    print(f"{args.config} seed {args.seed}: {name}, {steps} steps, {len(world.test_toys)} test trials, "
+    print(f"{args.config} seed {args.seed}: {name}, {steps} steps, {len(course.test_toys)} test trials, "
           f"{toys} toys (chance {chance:.3f}); train {train_s:.1f} s, wall {wall_s:.1f} s")
     print(f"settings (the rest SB3's defaults): {settings}")
     print(f"{'steps':>8} {'events':>7} {name + ' acc':>9} {'project':>8} {'chance':>7}")
@@ -182,7 +182,7 @@ def main() -> None:
     out = RESULTS / f"{prefix}_{args.config.stem}_seed{args.seed}{budget}.yaml"
     record = {
         "config": str(args.config), "seed": args.seed, "algorithm": args.algorithm, "steps": steps,
-        "settings": settings, "toys": toys, "chance": chance, "test_trials": len(world.test_toys),
+        "settings": settings, "toys": toys, "chance": chance, "test_trials": len(course.test_toys),
         "session_steps": raw.session_steps, "rows": rows, "train_s": round(train_s, 2),
         "wall_s": round(wall_s, 2),
         "versions": {"stable-baselines3": stable_baselines3.__version__, "torch": str(torch.__version__),

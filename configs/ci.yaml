@@ -57,7 +57,7 @@ learners:
   passive_same_checkpoints: [100, 200]
   reinforcement_checkpoints: [300, 1000]
   reinforcement_same_checkpoints: [300, 500]
-  rl_session_steps: 500
+  reinforcement_session_steps: 500
 
 tuning:
   seeds: [1000]

@@ -306,8 +306,8 @@ learners:
   passive_same_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000]
   reinforcement_checkpoints: [1000, 3000, 10000, 30000, 100000, 300000, 1000000]  # 10 Hz time steps
   reinforcement_same_checkpoints: [1000, 3000, 10000, 30000, 100000]
-  rl_session_steps: 3000    # 5 min with one caregiver, then the next
-  rl_pause_s: 1.0           # she looks at Nico this long between gaze events
+  reinforcement_session_steps: 3000  # 5 min with one caregiver, then the next
+  reinforcement_pause_s: 1.0         # she looks at Nico this long between gaze events
   reinforcement_algorithm: sarsa
   # Overrides of the learners' own parameters (learning/active.py, passive.py and
   # reinforcement.py give each default and whether it is from the source): the winners of

@@ -33,8 +33,8 @@ def _files(tmp):
     (["babble", "--set", f"babble.extended_share={HUGE}"],
      "babble.extended_share must be a finite number, got an integer of 401 digits"),
     (["babble", "--set", f"run.seed={INT64_MAX + 1}"], f"run.seed must be <= {INT64_MAX}, got {INT64_MAX + 1}"),
-    (["babble", "--set", f"learners.rl_session_steps={HUGE}"],
-     f"learners.rl_session_steps must be <= {INT64_MAX}, got an integer of 401 digits"),
+    (["babble", "--set", f"learners.reinforcement_session_steps={HUGE}"],
+     f"learners.reinforcement_session_steps must be <= {INT64_MAX}, got an integer of 401 digits"),
     (["babble", "--set", "learners.seeds=[0, .inf]"], "learners.seeds[1] must be int, got float inf"),
     (["babble", "--set", "run.seed=1" + "0" * 5000], "the value cannot be read (Exceeds the limit"),
     # 7. the override the user typed is the one named, not the stage option's

@@ -194,8 +194,8 @@ def test_no_default_or_shipped_config_uses_a_number_that_is_not_finite():
     ("babble.extended_share=1" + "0" * 400, "babble.extended_share must be a finite number, got an integer "
                                             "of 401 digits"),
     (f"run.seed={2**63}", f"run.seed must be <= {2**63 - 1}, got {2**63}"),
-    (f"learners.rl_session_steps={10**30}", f"learners.rl_session_steps must be <= {2**63 - 1}, got an "
-                                            "integer of 31 digits"),
+    (f"learners.reinforcement_session_steps={10**30}",
+     f"learners.reinforcement_session_steps must be <= {2**63 - 1}, got an integer of 31 digits"),
     (f"tuning.seeds=[{2**64}]", "tuning.seeds[0] must be <="),
     (f"babble.samples={10**30}", "babble.samples must be <= 100000"),  # its own bound first
 ])

@@ -116,8 +116,8 @@ class LearnersConfig:
                                                          default=(1000, 3000, 10_000, 30_000, 100_000, 300_000))
     reinforcement_same_checkpoints: tuple[int, ...] = bounded(ge=1, min_length=1,
                                                               default=(1000, 3000, 10_000, 30_000, 100_000))
-    rl_session_steps: int = bounded(ge=1, default=3000)
-    rl_pause_s: float = bounded(ge=0, lt=60, default=1.0)
+    reinforcement_session_steps: int = bounded(ge=1, default=3000)
+    reinforcement_pause_s: float = bounded(ge=0, lt=60, default=1.0)
     reinforcement_algorithm: Literal["sarsa", "q_learning"] = "sarsa"
     # Overrides of learning/active.ActiveParameters, learning/passive.PassiveParameters and
     # learning/reinforcement.ReinforcementParameters.

@@ -109,8 +109,9 @@ class ActiveStreams:
         """The tracker's noise while the people are calibrated and watched sitting still."""
         return self._named("calibration")
 
-    def world(self, index: int) -> np.random.Generator:
-        """Caregiver ``index``'s episodes: arm starts, toys' sightings, her responses."""
+    def episodes(self, index: int) -> np.random.Generator:
+        """Caregiver ``index``'s episodes: arm starts, toys' sightings, her responses (named
+        ``world/`` since the first ``jattn active``)."""
         return self._named(f"world/{index}")
 
     def tracker(self, index: int) -> np.random.Generator:

@@ -72,8 +72,9 @@ class GazeFollowingEnv(gym.Env):
             raise ValueError(str(exc)) from None
         self.setting, self.subject = chosen.setting, chosen.subject
         self.perception, self.render_mode = chosen.perception, render_mode
-        self.session_steps = chosen.session_steps or self.config.learners.rl_session_steps
-        self.pause_s = self.config.learners.rl_pause_s if chosen.pause_s is None else float(chosen.pause_s)
+        learners = self.config.learners
+        self.session_steps = chosen.session_steps or learners.reinforcement_session_steps
+        self.pause_s = learners.reinforcement_pause_s if chosen.pause_s is None else float(chosen.pause_s)
         self.toys = len(self.config.world.toys)
         self.observation_space = spaces.Dict({"fovea": spaces.Discrete(self.toys + 1), **common.head_space()})
         self.action_space = spaces.Discrete(self.toys + 1)

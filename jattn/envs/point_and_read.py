@@ -1,6 +1,6 @@
 """``jattn/PointAndRead-v0``: the active setting, a point per step (docs/envs.md).
 
-The world is ``jattn active``'s (``episodes.visits.Visits``: the survey rendered once, each
+Its caregivers are ``jattn active``'s (``episodes.visits.Visits``: the survey rendered once, each
 caregiver engaged, her tracker calibrated, Nico's points by ``episodes.robot_led.point_for``), from
 the same generators: uniform toy choice through this environment gives the samples ``jattn
 active`` takes with its uniform policy (all of them with ``active.policies: [uniform]``; with
@@ -16,7 +16,7 @@ calibrates the next, so from the second caregiver on its scene is elsewhere).
   from its own samples, and is judged by what it learns per point.
 - **Arguments**: ``envs.options.PointAndReadOptions``.
 - **Episode**: ``budget`` points (``active.budget``) for one caregiver (truncated). Successive
-  episodes are the caregivers in turn; after the last, the world of the next seed.
+  episodes are the caregivers in turn; after the last, the caregivers of the next seed.
 - **info** (scoring only): ``attended`` (the toy she looked at), ``caregiver``, ``point_s`` (the
   episode's length in s of her time), ``true_head_direction`` at the extraction time.
 """
@@ -70,7 +70,7 @@ class PointAndReadEnv(gym.Env):
         index = self.caregiver
         self.audience, self.tracker = self.visits.engage(index)
         streams = ActiveStreams(self._seed)
-        self.world_rng, self.noise = streams.world(index), streams.tracker(index)
+        self.world_rng, self.noise = streams.episodes(index), streams.tracker(index)
         self._points, self._last = 0, None
         return {"head_pose": np.zeros(3), "head_tracked": 0, "toy_m": np.zeros(3)}, {"caregiver": index,
                                                                                      "seed": self._seed}

@@ -3,13 +3,9 @@
 
 from __future__ import annotations
 
-from jattn.figures.text import interval
+from jattn.figures.text import interval, percent
 
 SETTINGS = (("same", "Same-subject"), ("mixed", "Mixed"))
-
-
-def _pct(value: float | None) -> str:
-    return "n/a" if value is None else f"{100 * value:.1f}%"
 
 
 def _level(level: float) -> str:
@@ -62,8 +58,8 @@ def section(record: dict | None) -> str:
     lines += [f"`jattn active`, {m['seeds']} seeds, statistical perception, the paper's RBFN trained on "
               "each policy's samples and scored on held-out caregiver-led trials (`active.yaml`, "
               f"`figures/active_curve.png`). Uniform (the paper's protocol) after {budget} points per "
-              f"caregiver: same-subject {_pct(m['uniform_same_at_budget'])}, "
-              f"mixed {_pct(m['uniform_mixed_at_budget'])}.", "",
+              f"caregiver: same-subject {percent(m['uniform_same_at_budget'])}, "
+              f"mixed {percent(m['uniform_mixed_at_budget'])}.", "",
               "The policies are compared where each seed's curve first reaches a level below uniform's plateau "
               "(log-linear between checkpoints): points per caregiver and minutes with each caregiver "
               f"(one point {m['point_s_mean']:.1f} s, its whole episode), geometric mean [95% t-interval over "
@@ -79,9 +75,9 @@ def section(record: dict | None) -> str:
     for p in policies:
         reasons = m[f"stop_reasons_{p}"]
         lines.append(
-            f"| {p} | {_pct(m[f'same_at_budget_{p}'])} | {_pct(m[f'mixed_at_budget_{p}'])} | "
-            f"{m[f'stop_samples_median_{p}']:.0f} | {_pct(m[f'stop_estimated_accuracy_median_{p}'])} | "
-            f"{_pct(m[f'stop_true_accuracy_median_{p}'])} | "
+            f"| {p} | {percent(m[f'same_at_budget_{p}'])} | {percent(m[f'mixed_at_budget_{p}'])} | "
+            f"{m[f'stop_samples_median_{p}']:.0f} | {percent(m[f'stop_estimated_accuracy_median_{p}'])} | "
+            f"{percent(m[f'stop_true_accuracy_median_{p}'])} | "
             f"{reasons['target']} / {reasons['no gain']} / {reasons['budget']} | "
             f"{m[f'think_ms_median_{p}']:.0f} / {m[f'think_ms_max_{p}']:.0f} ms |")
     lines += ["", "Nico's estimate is the held-out agreement of its network with its own labels: what it can "

@@ -18,6 +18,7 @@ from jattn.core.paths import data_file
 from jattn.core.timing import FRAME_S
 from jattn.figures import active_report, learners_report, sweep_report
 from jattn.figures.social_delay import WINDOW_S
+from jattn.figures.text import percent, percent_interval
 
 PAPER = "paper.yaml"  # in the project's data/
 # The default runs of earlier worlds, oldest first, with what made each what it was.
@@ -105,21 +106,17 @@ def _from_file(config: Config, artifacts: dict[str, Artifact], paper: dict, run_
              "| protocol | paper | RBFN [95%] | k-NN | SVC (RBF) | logistic |", "|---|---|---|---|---|---|"]
     for protocol in ("same_subject", "cross_subject", "mixed"):
         key = f"{protocol}_accuracy"
-        lines.append(f"| {protocol.replace('_', '-')} | {_pct(paper[key])} | {_ci(e, key)} | "
+        lines.append(f"| {protocol.replace('_', '-')} | {percent(paper[key])} | {_ci(e, key)} | "
                      + " | ".join(_ci(e, f"{key}_{name}") for name in ("knn", "svc", "logistic")) + " |")
     lines += ["", "Same-subject RBFN by subject: " + ", ".join(
-        f"{name} {_pct(value)}" for name, value in e["same_subject_accuracy_by_subject"].items()) + ".",
+        f"{name} {percent(value)}" for name, value in e["same_subject_accuracy_by_subject"].items()) + ".",
         "", "Not measured for data from a file:", ""]
     lines += [f"- {line}" for line in e.get("warnings", [])]
     return "\n".join(lines) + "\n\n" + _figures(run_dir)
 
 
-def _pct(value: float) -> str:
-    return "n/a" if value is None or not np.isfinite(value) else f"{100 * value:.1f}%"
-
-
 def _ci(m: dict, key: str) -> str:
-    return f"{_pct(m[key])} [{_pct(m[key + '_ci_low'])}, {_pct(m[key + '_ci_high'])}]"
+    return percent_interval(m[key], m[key + "_ci_low"], m[key + "_ci_high"])
 
 
 def _header(config: Config, evaluation: Artifact) -> str:
@@ -154,16 +151,17 @@ def _paper_table(m: dict, headpose: Artifact, paper: dict, seeds: dict | None = 
         ("extraction after the arm stops (s)", paper["extraction_delay_s"], f"{h['extraction_s']:.2f}"),
         ("velocity box filter (frames)", paper["velocity_box_filter_frames"], box_frames),
         ("Fig. 4 window (s)", paper["velocity_window_s"], f"{WINDOW_S:.0f}"),
-        ("same-subject recognition (80/20)", _pct(paper["same_subject_accuracy"]),
+        ("same-subject recognition (80/20)", percent(paper["same_subject_accuracy"]),
          _ci(e, "same_subject_accuracy")),
-        ("cross-subject recognition", _pct(paper["cross_subject_accuracy"]), _ci(e, "cross_subject_accuracy")),
-        ("mixed, five subjects (100/100)", _pct(paper["mixed_accuracy"]), _ci(e, "mixed_accuracy")),
+        ("cross-subject recognition", percent(paper["cross_subject_accuracy"]),
+         _ci(e, "cross_subject_accuracy")),
+        ("mixed, five subjects (100/100)", percent(paper["mixed_accuracy"]), _ci(e, "mixed_accuracy")),
         ("mixed test set misclassified (Fig. 7)", f"{paper['mixed_misclassified']} of 100",
          f"{e['mixed_misclassified']} of {e['mixed_test_samples']}"),
         ("objects", paper["objects"], len(toys)),
         ("neighbour distance (mm)", f"about {1000 * paper['neighbour_distance_m']:.0f}", _spacing_mm(gaps)),
         ("Nagai et al. 2003", f"~{paper['nagai_2003_samples']:,} samples, "
-         f"~{_pct(paper['nagai_2003_accuracy_3_objects'])} with 3 objects", literature),
+         f"~{percent(paper['nagai_2003_accuracy_3_objects'])} with 3 objects", literature),
         ("Triesch et al. 2006", f"{paper['triesch_2006_time_steps'][0]:,}-"
          f"{paper['triesch_2006_time_steps'][1]:,} time steps", literature),
     ]
@@ -178,7 +176,7 @@ def _paper_table(m: dict, headpose: Artifact, paper: dict, seeds: dict | None = 
               for name, ours_paper, ours in rows]
     lines += ["", sweep_report.seeds_note(seeds)]
     lines += ["", f"Also measured: head-pose tracking error {h['headpose_error_deg_rms']:.2f}° rms; "
-              f"label noise (the person looked elsewhere than Nico pointed) {_pct(h['label_noise_rate'])}; "
+              f"label noise (the person looked elsewhere than Nico pointed) {percent(h['label_noise_rate'])}; "
               f"pointing error {m['point']['pointing_error_deg_median']:.1f}° median; "
               f"hand localisation {m['babble']['hand_error_mm_median']:.2f} mm median; "
               f"forward model {m['reach']['fk_error_mm_median']:.1f} mm median on fresh poses."]
@@ -201,11 +199,11 @@ def _accuracy_table(e: dict, paper: dict) -> str:
         key = f"{protocol}_accuracy"
         peers = [e[f"{key}_{name}"] for name in ("knn", "svc", "logistic")]
         lines.append(
-            f"| {protocol.replace('_', '-')} | {_pct(paper[key])} | {_ci(e, key)} | "
-            f"{_pct(e[key + '_vs_attended'])} | " + " | ".join(_ci(e, f"{key}_{name}")
+            f"| {protocol.replace('_', '-')} | {percent(paper[key])} | {_ci(e, key)} | "
+            f"{percent(e[key + '_vs_attended'])} | " + " | ".join(_ci(e, f"{key}_{name}")
                                                               for name in ("knn", "svc", "logistic"))
-            + f" | {_pct(e[key + '_bayes'])} | {100 * (e[key] - e[key + '_bayes']):+.1f} pts | "
-            f"{100 * (e[key] - max(peers)):+.1f} pts | {_pct(e[key + '_bayes_tracker_error'])} |")
+            + f" | {percent(e[key + '_bayes'])} | {100 * (e[key] - e[key + '_bayes']):+.1f} pts | "
+            f"{100 * (e[key] - max(peers)):+.1f} pts | {percent(e[key + '_bayes_tracker_error'])} |")
     lines += ["", "*Bayes, true poses* is the accuracy of the Bayes rule that knows the subject model, on "
               "the caregivers' *true* head poses plus the tracker's frame-to-frame jitter (Monte Carlo; "
               "`jattn/evaluation/bayes.py`): a subject-aware, noise-free reference. It is not a strict "
@@ -229,9 +227,10 @@ def _per_subject_table(m: dict, headpose: dict) -> str:
             f"| {name} | {headpose['subject_style'][k]} | {headpose['subject_head_share'][k]:.2f} | "
             f"{headpose['subject_latency_mean_s'][k]:.2f} | {h['delay_mean_s_by_subject'][name]:.2f} | "
             f"{e['extraction_shortfall_deg_by_subject'][name]:.1f} | "
-            f"{_pct(e['same_subject_accuracy_by_subject'][name])} | {_pct(e['bayes_by_subject'][name])} | "
-            f"{_pct(e['bayes_tracker_error_by_subject'][name])} | "
-            f"{_pct(e['closed_loop_success_by_subject'].get(name, float('nan')))} |")
+            f"{percent(e['same_subject_accuracy_by_subject'][name])} | "
+            f"{percent(e['bayes_by_subject'][name])} | "
+            f"{percent(e['bayes_tracker_error_by_subject'][name])} | "
+            f"{percent(e['closed_loop_success_by_subject'].get(name, float('nan')))} |")
     lines += ["", "The networks learned head poses taken at the extraction delay; the closed loop reads the "
               "caregiver once her head has settled. Where the head is still short of rest at extraction "
               "(median angle, from the simulator), settled poses look farther along than anything "
@@ -247,14 +246,14 @@ def _closed_loop(e: dict, seeds: dict | None = None) -> str:
         f"{e['closed_loop_trials']} trials: the caregiver looks at a toy of her choosing; Nico reads her "
         f"settled head pose, selects the nearest toy to the network's answer, foveates and points at it.",
         "",
-        f"- success (the toy Nico selected is hers), with her own network: "
-        f"{_pct(e['closed_loop_success_rate'])} "
-        f"[{_pct(e['closed_loop_success_ci_low'])}, {_pct(e['closed_loop_success_ci_high'])}]",
-        f"- the same trials read by the mixed network (Nico does not know who sits there): "
-        f"{_pct(e['closed_loop_success_rate_mixed_network'])} "
-        f"[{_pct(e['closed_loop_success_mixed_ci_low'])}, {_pct(e['closed_loop_success_mixed_ci_high'])}]",
-        f"- an observer reads Nico's point as her toy: {_pct(e['closed_loop_pointing_success_rate'])}",
-        f"- her head never settled within the watch: {_pct(e['closed_loop_unsettled_rate'])}",
+        "- success (the toy Nico selected is hers), with her own network: "
+        + percent_interval(e["closed_loop_success_rate"], e["closed_loop_success_ci_low"],
+                           e["closed_loop_success_ci_high"]),
+        "- the same trials read by the mixed network (Nico does not know who sits there): "
+        + percent_interval(e["closed_loop_success_rate_mixed_network"], e["closed_loop_success_mixed_ci_low"],
+                           e["closed_loop_success_mixed_ci_high"]),
+        f"- an observer reads Nico's point as her toy: {percent(e['closed_loop_pointing_success_rate'])}",
+        f"- her head never settled within the watch: {percent(e['closed_loop_unsettled_rate'])}",
         f"- reading time after she decides: {e['closed_loop_settle_s_median']:.2f} s median; "
         f"foveation error {e['foveation_error_deg_median']:.2f}° median",
         f"- over seeds (as in the protocol table): own network "
@@ -268,7 +267,7 @@ def _against_earlier(m: dict, worlds: list[dict]) -> str:
     e, h = m["evaluate"], m["headpose"]
 
     def interval(triple: list[float] | None) -> str:
-        return "not measured" if triple is None else f"{_pct(triple[0])} [{_pct(triple[1])}, {_pct(triple[2])}]"
+        return "not measured" if triple is None else percent_interval(*triple)
 
     def number(world: dict, key: str, digits: int = 2) -> str:
         return "not measured" if world.get(key) is None else f"{world[key]:.{digits}f}"
@@ -294,17 +293,17 @@ def _against_earlier(m: dict, worlds: list[dict]) -> str:
             ("cross-subject recognition", "cross_subject_accuracy"),
             ("mixed recognition", "mixed_accuracy"))],
         ("closed loop, her own network", [interval(w["closed_loop_success_rate"]) for w in worlds],
-         f"{_pct(e['closed_loop_success_rate'])} [{_pct(e['closed_loop_success_ci_low'])}, "
-         f"{_pct(e['closed_loop_success_ci_high'])}]"),
+         percent_interval(e["closed_loop_success_rate"], e["closed_loop_success_ci_low"],
+                          e["closed_loop_success_ci_high"])),
         ("closed loop, the mixed network", [interval(w.get("closed_loop_success_rate_mixed_network"))
                                             for w in worlds],
-         f"{_pct(e['closed_loop_success_rate_mixed_network'])} [{_pct(e['closed_loop_success_mixed_ci_low'])}, "
-         f"{_pct(e['closed_loop_success_mixed_ci_high'])}]"),
+         percent_interval(e["closed_loop_success_rate_mixed_network"], e["closed_loop_success_mixed_ci_low"],
+                          e["closed_loop_success_mixed_ci_high"])),
         ("mixed test set misclassified", [f"{w['mixed_misclassified']} of 100" for w in worlds],
          f"{e['mixed_misclassified']} of {e['mixed_test_samples']}"),
         ("Bayes, true poses: same-subject / mixed",
-         [pair(w, "same_subject_accuracy_bayes", "mixed_accuracy_bayes", _pct) for w in worlds],
-         pair(e, "same_subject_accuracy_bayes", "mixed_accuracy_bayes", _pct)),
+         [pair(w, "same_subject_accuracy_bayes", "mixed_accuracy_bayes", percent) for w in worlds],
+         pair(e, "same_subject_accuracy_bayes", "mixed_accuracy_bayes", percent)),
     ]
     lines = ["## Against earlier worlds", ""]
     lines += [f"- *{w['label']}* (git {w['commit']}): {w['description']}" for w in worlds]

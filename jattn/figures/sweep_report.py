@@ -14,6 +14,8 @@ from typing import Any
 import numpy as np
 import yaml
 
+from jattn.figures.text import percent
+
 SEEDS, SENSITIVITY = "seeds", "caregiver"  # runs/<name>/: configs/sweeps/<name>.yaml
 ACCURACIES = (("same-subject", "evaluation.same_subject_accuracy", "same_subject_accuracy"),
               ("cross-subject", "evaluation.cross_subject_accuracy", "cross_subject_accuracy"),
@@ -42,14 +44,10 @@ def load(runs: Path, name: str, run_name: str) -> dict[str, Any] | None:
     return summary
 
 
-def _pct(value: float | None) -> str:
-    return "n/a" if value is None or not np.isfinite(value) else f"{100 * value:.1f}%"
-
-
 def _number(value: float | None, unit: str) -> str:
     if value is None or not np.isfinite(value):
         return "n/a"
-    return _pct(value) if unit == "%" else f"{value:.2f}"
+    return percent(value) if unit == "%" else f"{value:.2f}"
 
 
 def _provenance(summary: dict[str, Any]) -> str:
@@ -119,7 +117,7 @@ def sensitivity(summary: dict[str, Any] | None, paper: dict) -> str:
 def _cell(stats: dict) -> str:
     if stats.get("mean") is None:
         return "n/a"
-    return f"{_pct(stats['mean'])} [{_pct(stats['ci_low'])}, {_pct(stats['ci_high'])}]"
+    return f"{percent(stats['mean'])} [{percent(stats['ci_low'])}, {percent(stats['ci_high'])}]"
 
 
 def _means(by_axis: dict, axis: str, values: list, metric: str) -> np.ndarray:
@@ -169,7 +167,7 @@ def _inverse(sweep: dict, by_axis: dict, paper: dict) -> list[str]:
              "parameter alone, the value at which the mean over seeds would equal the paper's (linear "
              "between swept values). It says what the model would need, not what people do; the "
              "defaults were not moved toward it.", "",
-             "| parameter | " + " | ".join(f"{label} = {_pct(paper[key])}" for label, key in targets) + " |",
+             "| parameter | " + " | ".join(f"{label} = {percent(paper[key])}" for label, key in targets) + " |",
              "|---|" + "---|" * len(targets)]
     for axis, values in sweep["axes"].items():
         if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
@@ -197,4 +195,4 @@ def _crossing(x: np.ndarray, means: np.ndarray, target: float) -> str:
     finite = means[np.isfinite(means)]
     if not len(finite):
         return "n/a"
-    return f"not within {x[0]:g}-{x[-1]:g} (means {_pct(finite.min())}-{_pct(finite.max())})"
+    return f"not within {x[0]:g}-{x[-1]:g} (means {percent(finite.min())}-{percent(finite.max())})"

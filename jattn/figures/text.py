@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 
 def number(value: float, digits: int | None = None, thousands: bool = False) -> str:
     """``value`` with ``digits`` decimals (``thousands``: comma-grouped); ``digits=None``: two
@@ -19,3 +21,13 @@ def interval(summary: dict, *, scale: float = 1.0, digits: int | None = None, th
         return missing
     mean, low, high = (number(scale * summary[key], digits, thousands) for key in ("mean", "low", "high"))
     return f"{mean}{unit} [{low}, {high}]"
+
+
+def percent(value: float | None) -> str:
+    """A rate as a percentage with one decimal (``62.0%``); ``n/a`` for none (None, NaN)."""
+    return "n/a" if value is None or not math.isfinite(value) else f"{100 * value:.1f}%"
+
+
+def percent_interval(mean: float | None, low: float | None, high: float | None) -> str:
+    """A rate with its interval, all as percentages: ``62.0% [55.1%, 68.3%]``."""
+    return f"{percent(mean)} [{percent(low)}, {percent(high)}]"

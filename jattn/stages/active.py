@@ -1,10 +1,10 @@
 """``active``: Nico chooses which toy to point at, and when it has learned enough (beyond the paper).
 
-Per seed, one statistical world (``episodes/visits``: the scene rendered for the survey and
-a tracker calibration per caregiver; its streams ``core/streams.ActiveStreams``). For each
+Per seed, its caregivers visited once (``episodes/visits``: the scene rendered for the survey
+and a tracker calibration per caregiver; its streams ``core/streams.ActiveStreams``). For each
 caregiver and each policy of ``active.policies`` (``learning/toy_choice``), Nico points
 ``active.budget`` times, choosing each toy from its own samples so far. Each policy starts from
-the same world draws, so the policies differ only by the toys they choose. Along the way the
+the same draws of her responses, so the policies differ only by the toys they choose. Along the way the
 stopping rule ``estimate`` records where it would have stopped and what Nico then believed its
 accuracy to be. The points go on to the budget, for the learning curves.
 
@@ -73,7 +73,7 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
 
 
 def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """Every policy on one seed's world: per policy, (subjects, ...) arrays."""
+    """Every policy on one seed's caregivers: per policy, (subjects, ...) arrays."""
     settings = config.active
     subjects = list(config.caregiver.subjects.values())
     collected: dict[str, list[Collection]] = {policy: [] for policy in settings.policies}
@@ -119,14 +119,14 @@ def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> d
 def _collect(config: Config, seed: int, policy: str, robot: Robot, audience: Audience, table: Table,
              tracker: TrackerModel) -> tuple[Collection, list[float]]:
     """Her ``active.budget`` points by ``policy``, the stop recorded on the way, and how long each
-    point lasted (s of her time). The world's draws (sightings, responses) and the tracker's
+    point lasted (s of her time). The episodes' draws (sightings, responses) and the tracker's
     noise start alike for every policy."""
     index, streams = audience.index, ActiveStreams(seed)
-    world, noise = streams.world(index), streams.tracker(index)
+    episodes, noise = streams.episodes(index), streams.tracker(index)
     point_s: list[float] = []
 
     def point(toy: int) -> tuple[np.ndarray, np.ndarray]:
-        episode = point_for(robot, audience, table, world, config.collect, config.caregiver,
+        episode = point_for(robot, audience, table, episodes, config.collect, config.caregiver,
                             statistical=(tracker, noise), toy=toy)
         # The whole episode, as collect-headpose counts it: the next point begins after her response.
         point_s.append(float(episode.times_s[-1] + FRAME_S))

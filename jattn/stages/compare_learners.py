@@ -17,7 +17,7 @@ on the number of processes.
   condition), and -- mixed only, a control -- where they are (no pairing of her pose with a toy
   is then more frequent than another, ``learning/passive`` says why).
 - **Reinforcement** (``learning/reinforcement``, after Triesch et al. 2006): 10 Hz time steps
-  with one caregiver at a time (``CaregiverFrames``), the next after every ``rl_session_steps``;
+  with one caregiver at a time (``CaregiverFrames``), the next after every ``reinforcement_session_steps``;
   a step that decays with visits.
 - **Settings**: ``mixed``, one learner of all caregivers; ``same``, one per caregiver on her
   experience alone (the paper's Fig. 8 setting), checkpoints counting her experience.
@@ -58,7 +58,7 @@ def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> d
     course = courses.build(config, seed, reach_model)
     built_s = time.perf_counter() - started
     curves, seconds = race_course(config, course)
-    return {"curves": curves, "seconds": {"world": built_s, **seconds}}
+    return {"curves": curves, "seconds": {"course": built_s, **seconds}}
 
 
 def race_course(config: Config, course: courses.Course) -> tuple[dict, dict[str, float]]:

@@ -9,7 +9,7 @@ same chance to prepare. Every learner gets the same search:
   (rounded up to a power of two, Sobol's balance), log-scaled for rates and scales;
 - each scored on the same ``tuning.seeds`` -- each seed its own caregivers drawn from the
   population, never a seed of the reported curves (``learners.seeds``; an overlap is refused) --
-  on the world and test ``compare-learners`` builds for a seed, in the mixed setting, at the
+  on the course (people and test) ``compare-learners`` builds for a seed, in the mixed setting, at the
   comparison's own checkpoints and budgets;
 - by one objective, the one the report gives beside the levels: the area under the learning
   curve over log experience (``race/experience.area_under_curve``: the mean accuracy over

@@ -47,6 +47,7 @@ from jattn.core.errors import InputError
 from jattn.core.paths import default_config
 from jattn.core.yaml_file import Wording, read_yaml
 from jattn.registry import STAGES, stage
+from jattn.sweep.loader import Loader
 
 KEYS = {"name", "config", "design", "set", "axes", "seeds", "stages", "metrics"}
 DESIGNS = ("grid", "one-at-a-time")
@@ -153,7 +154,7 @@ def load_sweep(path: Path | None, config: Path | None, seeds: tuple[int, ...] | 
         raise InputError(f"{where}: name {sweep_name!r}: one plain folder name under runs/ (letters, "
                          "digits, '.', '_' and '-', not starting with '.')")
     _count(design, axes, chosen, where, seeds is not None)
-    loader = _Loader(base, where, fixed, tuple(overrides or []))
+    loader = Loader(base, where, fixed, tuple(overrides or []))
     plotted = {key: [value for value, _ in values] for key, values in axes.items()}
     labels = _axis_labels(list(axes))
     if design == "grid":
@@ -259,7 +260,7 @@ def _grid(axes: dict[str, Axis], labels: dict[str, str]) -> list[_Plan]:
     return plans
 
 
-def _one_at_a_time(axes: dict[str, Axis], labels: dict[str, str], loader: _Loader,
+def _one_at_a_time(axes: dict[str, Axis], labels: dict[str, str], loader: Loader,
                    where: str) -> tuple[list[_Plan], dict[str, Any]]:
     """The base point, then each axis's other values with the rest at the base config's."""
     reference = loader.load()
@@ -282,7 +283,7 @@ def _one_at_a_time(axes: dict[str, Axis], labels: dict[str, str], loader: _Loade
     return plans, base_values
 
 
-def _points(sweep: str, plans: list[_Plan], seeds: tuple[int, ...], loader: _Loader, where: str) -> list[Point]:
+def _points(sweep: str, plans: list[_Plan], seeds: tuple[int, ...], loader: Loader, where: str) -> list[Point]:
     """Every plan at every seed, once it is sure no two share a folder: one config load per plan,
     its seed and run name set per point (as ``load_config(seed=, run=)`` would)."""
     names: dict[str, _Plan] = {}
@@ -311,60 +312,6 @@ def _points(sweep: str, plans: list[_Plan], seeds: tuple[int, ...], loader: _Loa
 
 def _describe(plan: _Plan) -> str:
     return ", ".join(f"{key}={value!r}" for key, value, _ in plan.parts) or "the base config"
-
-
-@dataclass(frozen=True)
-class _Loader:
-    """Loads the base config with the sweep's overrides, and says whose a failure is: the base
-    config's, a ``set:`` entry's, a ``--set``'s, an axis's or a combination's."""
-
-    base: Path
-    where: str
-    file_set: tuple[str, ...]
-    flag_set: tuple[str, ...]
-
-    @property
-    def fixed(self) -> tuple[str, ...]:
-        return (*self.file_set, *self.flag_set)
-
-    def load(self, parts: tuple[tuple[str, Any, tuple[str, ...]], ...] = (), at: str | None = None) -> Config:
-        overrides = [*self.fixed, *(item for _, _, sets in parts for item in sets)]
-        try:
-            return load_config(self.base, overrides=overrides, run="reference")
-        except InputError as exc:
-            raise self._blame(exc, parts, at) from None
-
-    def _fails(self, overrides: tuple[str, ...]) -> InputError | None:
-        try:
-            load_config(self.base, overrides=list(overrides), run="reference")
-        except InputError as exc:
-            return exc
-        return None
-
-    def _blame(self, exc: InputError, parts: tuple, at: str | None) -> InputError:
-        if (error := self._fails(())) is not None:
-            return error  # the base config's own: its message names its file
-        for index, item in enumerate(self.file_set):
-            if (error := self._fails(self.file_set[:index + 1])) is not None:
-                return InputError(f"{self.where}: set[{index}] {item!r}: {self._reason(error, item)}")
-        for index, item in enumerate(self.flag_set):
-            if (error := self._fails((*self.file_set, *self.flag_set[:index + 1]))) is not None:
-                return InputError(f"--set {item!r}: {self._reason(error, item)}")
-        for key, value, sets in parts:
-            if (error := self._fails((*self.fixed, *sets))) is not None:
-                named = not (len(sets) == 1 and sets[0].startswith(f"{key}="))
-                return InputError(f"{self.where}: axes.{key}{f' (value {value!r})' if named else ''}: "
-                                  f"{self._reason(error, *sets)}")
-        return InputError(f"{self.where}: {at or 'the sweep'}: {self._reason(exc)}")
-
-    def _reason(self, error: InputError, *items: str) -> str:
-        """The config's message without its prefix (the base file, or ``--set 'item'``)."""
-        text = str(error)
-        shown = [item[:80] + "..." if len(item) > 80 else item for item in items]  # as load_config shows it
-        for prefix in (f"{self.base}: ", *(f"--set {item!r}: " for item in [*items, *shown])):
-            if text.startswith(prefix):
-                return text[len(prefix):]
-        return text
 
 
 def _label(value: Any, index: int) -> str:

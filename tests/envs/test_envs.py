@@ -1,5 +1,5 @@
 """Nico's world as Gymnasium environments (docs/envs.md): Gymnasium's own checker, the same
-trajectory for the same seed, the truth kept out of the observation, and one world with the
+trajectory for the same seed, the truth kept out of the observation, and one course with the
 learner race and ``jattn active``."""
 
 import warnings
@@ -21,7 +21,7 @@ from jattn.race.engine import race
 from jattn.race.learners.reinforcement import range_directions
 from tests.conftest import CI_CONFIG
 
-# The race's world at its smallest: one caregiver drawn, few calibration frames, few points.
+# The race's course at its smallest: one caregiver drawn, few calibration frames, few points.
 SMALL = ("learners.caregivers=1", "collect.calibration_frames=40", "learners.active_checkpoints=[2]",
          "learners.active_same_checkpoints=[2]", "learners.test_trials_per_subject=10")
 
@@ -127,20 +127,20 @@ def test_the_race_s_reinforcement_learner_through_the_env_gives_compare_learners
     env = GazeFollowingEnv(config, reach_model=run_dir)
     seed, params = 0, registry.chosen(config)["reinforcement"]
     env.reset(seed=seed)
-    world = env.course
-    expected = race(registry.entry("reinforcement"), config, world, params, "mixed").accuracy
-    group = list(range(len(world.people.subjects)))
-    agent = GazeFollowingAgent(params, world.people.toy_directions(),
+    course = env.course
+    expected = race(registry.entry("reinforcement"), config, course, params, "mixed").accuracy
+    group = list(range(len(course.people.subjects)))
+    agent = GazeFollowingAgent(params, course.people.toy_directions(),
                                RaceStreams(seed).reinforcement_agent("mixed", group[0]),
-                               pose_range_directions=range_directions(world.people, group))
+                               pose_range_directions=range_directions(course.people, group))
     curve, steps = [], 0
     observation, _ = env.reset(seed=seed)
     for checkpoint in config.learners.reinforcement_checkpoints:
         while steps < checkpoint:
-            if steps and steps % config.learners.rl_session_steps == 0:
+            if steps and steps % config.learners.reinforcement_session_steps == 0:
                 observation, _ = env.reset()
             state = _state(agent, observation)
-            if steps % config.learners.rl_session_steps == 0:
+            if steps % config.learners.reinforcement_session_steps == 0:
                 action = agent.act(state)
             looking_at = observation["fovea"] - 1
             target = agent.target_of(action, looking_at)
@@ -150,10 +150,10 @@ def test_the_race_s_reinforcement_learner_through_the_env_gives_compare_learners
             agent.learn(state, action, reward, next_state, next_action)
             action = next_action
             steps += 1
-        named = agent.name_toys(world.test_poses_of(group))
-        curve.append(world.score([named], [group]))
+        named = agent.name_toys(course.test_poses_of(group))
+        curve.append(course.score([named], [group]))
     assert curve == expected
-    assert steps > config.learners.rl_session_steps, "the test must cross a session"
+    assert steps > config.learners.reinforcement_session_steps, "the test must cross a session"
 
 
 def _state(agent, observation):
@@ -173,8 +173,8 @@ def test_uniform_choice_through_point_and_read_gives_jattn_active_s_samples(run_
     reach_model = REACH_MODEL.load(run_dir).arrays
     seed, expected = 0, []
 
-    def visit(robot, audience, table, index, tracker):
-        run, _ = active._collect(config, seed, "uniform", robot, audience, table, index, tracker)
+    def visit(robot, audience, table, tracker):
+        run, _ = active._collect(config, seed, "uniform", robot, audience, table, tracker)
         expected.append((run.network.head_poses, run.network.targets_m))
 
     streams = ActiveStreams(seed)

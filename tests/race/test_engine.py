@@ -62,7 +62,7 @@ def _config(**learners):
     return dataclasses.replace(config, learners=dataclasses.replace(config.learners, **learners))
 
 
-def _world(seat_shift_m=0.0, face_shift_m=0.0, seed=3) -> Course:
+def _course(seat_shift_m=0.0, face_shift_m=0.0, seed=3) -> Course:
     rng = np.random.default_rng(seed)
     heads = np.array([[-0.05, -0.2, 1.0], [0.05, -0.2, 1.0]]) + seat_shift_m
     faces = np.array([[-0.05, -0.2, 1.0], [0.05, -0.2, 1.0]]) + face_shift_m
@@ -78,23 +78,23 @@ def _world(seat_shift_m=0.0, face_shift_m=0.0, seed=3) -> Course:
                       _fake_rest_poses(None, 0, TOYS_M[test_toys], rng, None)[0])
 
 
-def _everything(config, world):
+def _everything(config, course):
     chosen = registry.chosen(config)
     out = {}
     for item, run in registry.runs():
         for setting in run.settings:
-            out[f"{run.key}_{setting}"] = race(item, config, world, chosen[item.name], setting, run)
-    out["control"] = control_curves(config, world, chosen, out["active_mixed"].accuracy)
+            out[f"{run.key}_{setting}"] = race(item, config, course, chosen[item.name], setting, run)
+    out["control"] = control_curves(config, course, chosen, out["active_mixed"].accuracy)
     return out
 
 
 def test_moving_her_true_seat_while_nico_perceives_the_same_leaves_every_learner_unchanged(fake_perception):
     config = _config(passive_checkpoints=(200, 600), reinforcement_checkpoints=(300, 1500),
                      reinforcement_same_checkpoints=(300, 800))
-    here = _everything(config, _world())
-    assert here == _everything(config, _world(seat_shift_m=np.array([0.08, 0.03, -0.05])))
+    here = _everything(config, _course())
+    assert here == _everything(config, _course(seat_shift_m=np.array([0.08, 0.03, -0.05])))
     # The test has teeth: moving where Nico found her face changes what the learners receive.
-    assert here != _everything(config, _world(face_shift_m=np.array([0.08, 0.03, -0.05])))
+    assert here != _everything(config, _course(face_shift_m=np.array([0.08, 0.03, -0.05])))
 
 
 class _Recording:
@@ -113,9 +113,9 @@ def test_the_reinforcement_stream_does_not_depend_on_the_checkpoints(fake_percep
     for steps in ((2500,), (300, 1000, 2500)):
         recording = _Recording(reinforcement.GazeFollowingAgent)
         monkeypatch.setattr(reinforcement_runner, "GazeFollowingAgent", recording)
-        config = _config(reinforcement_checkpoints=steps, rl_session_steps=700)
+        config = _config(reinforcement_checkpoints=steps, reinforcement_session_steps=700)
         item = registry.entry("reinforcement")
-        curve = race(item, config, _world(), registry.chosen(config)[item.name], "mixed")
+        curve = race(item, config, _course(), registry.chosen(config)[item.name], "mixed")
         tables.append((recording.made[0].q.copy(), curve.accuracy[-1], curve.events[-1]))
     assert np.array_equal(tables[0][0], tables[1][0]) and tables[0][1:] == tables[1][1:]
 
@@ -126,7 +126,7 @@ def test_the_passive_stream_does_not_depend_on_the_checkpoints(fake_perception, 
         recording = _Recording(passive.PassiveLearner)
         monkeypatch.setattr(passive_runner, "PassiveLearner", recording)
         config = _config(passive_checkpoints=steps)
-        race(registry.entry("passive"), config, _world(), registry.chosen(config)["passive"], "mixed")
+        race(registry.entry("passive"), config, _course(), registry.chosen(config)["passive"], "mixed")
         weights.append(recording.made[0].weights())
     for name, value in weights[0].items():
         assert np.array_equal(value, weights[1][name]), name
@@ -135,7 +135,7 @@ def test_the_passive_stream_does_not_depend_on_the_checkpoints(fake_perception, 
 def test_the_test_is_drawn_apart_from_the_active_learners_points(fake_perception, monkeypatch):
     # Nico's points come from the stream the course gives them (as many draws as points): a
     # larger active budget must leave the test trials as they were.
-    people = _world().people
+    people = _course().people
 
     def calibrate(config, subjects, noise, reach_model, points, rng, camera_seed):
         poses = _unit(rng.normal(size=(points, 3)))
@@ -188,9 +188,9 @@ def test_a_learner_added_to_the_registry_races_and_enters_the_artifact(fake_perc
     monkeypatch.setattr(registry, "LEARNERS", (*registry.LEARNERS, added))
     config = _config(passive_checkpoints=(200, 600), passive_same_checkpoints=(100, 300),
                      reinforcement_checkpoints=(300, 900), reinforcement_same_checkpoints=(300, 600))
-    world = _world()
-    curves, seconds = compare_learners.race_course(config, world)
-    share = float(np.mean(world.test_toys == 0))  # its every answer is toy 0: right where hers is
+    course = _course()
+    curves, seconds = compare_learners.race_course(config, course)
+    share = float(np.mean(course.test_toys == 0))  # its every answer is toy 0: right where hers is
     assert curves["accuracy_first_toy_mixed"] == [share, share]
     assert curves["accuracy_first_toy_same"] == [share, share]
     assert [learner.given for learner in made] == [[100, 300], [100, 300], [200, 600]]  # same x2, then mixed

@@ -523,7 +523,7 @@ def test_an_upstream_change_reruns_that_stage_and_what_is_downstream_of_it_and_n
                 "learners.active_checkpoints=[2]", "learners.active_same_checkpoints=[2]",
                 "learners.passive_checkpoints=[1]", "learners.passive_same_checkpoints=[1]",
                 "learners.reinforcement_checkpoints=[1]", "learners.reinforcement_same_checkpoints=[1]",
-                "learners.rl_session_steps=1", "collect.calibration_frames=20"]
+                "learners.reinforcement_session_steps=1", "collect.calibration_frames=20"]
 
     def sweep(fresh_poses):
         path = _write(tmp_path, f"name: chain\nstages: [babble, train-reach, compare-learners]\nseeds: [0, 1]\n"

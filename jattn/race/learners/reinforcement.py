@@ -1,6 +1,6 @@
 """The reinforcement learner in the race (``learning/reinforcement``, after Triesch et al. 2006):
 10 Hz time steps with one of its caregivers at a time (``episodes/caregiver_frames``), the next
-after every ``learners.rl_session_steps``; a step that decays with visits.
+after every ``learners.reinforcement_session_steps``; a step that decays with visits.
 
 It is given, every frame, her head pose as Nico's tracker reports it while Nico looks at her,
 and what is at its fovea (through the reward); its state grid spans the directions from where
@@ -47,14 +47,14 @@ class ReinforcementRunner:
         lane, settings = self.lane, self.lane.config.learners
         steps = self.steps
         while steps < until:
-            session, into = divmod(steps, settings.rl_session_steps)
+            session, into = divmod(steps, settings.reinforcement_session_steps)
             if into == 0:
                 subject = lane.group[session % len(lane.group)]
                 caregiver, tracker = lane.streams.reinforcement_session(lane.setting, lane.group[0], session)
                 stream = CaregiverFrames(lane.config, lane.course.people, subject, self.parameters.p_valid,
-                                         settings.rl_pause_s, tracker)
+                                         settings.reinforcement_pause_s, tracker)
                 self.sessions.append((stream, Interaction(self.agent, stream, caregiver)))
-            advance = min(until - steps, settings.rl_session_steps - into)
+            advance = min(until - steps, settings.reinforcement_session_steps - into)
             self.sessions[-1][1].advance(advance)
             steps += advance
         self.steps = max(self.steps, until)
