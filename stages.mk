@@ -8,12 +8,12 @@ STAGE_TARGETS := $(RUNDIR)/babble.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointi
   $(RUNDIR)/figures/fig8.png $(RUNDIR)/figures/observer.png
 # What every rule runs: the CLI, a stage's execution, the registry, the config.
 SOURCES_cli := jattn/__init__.py jattn/artifacts/__init__.py jattn/artifacts/digests.py \
-  jattn/artifacts/headpose.py jattn/artifacts/kinds.py jattn/artifacts/provenance.py \
-  jattn/artifacts/run_folder.py jattn/artifacts/store.py jattn/cli.py jattn/config/__init__.py \
-  jattn/config/attention.py jattn/config/caregiver.py jattn/config/fields.py jattn/config/loader.py \
-  jattn/config/reaching.py jattn/config/schema.py jattn/config/world.py jattn/core/__init__.py \
-  jattn/core/errors.py jattn/core/names.py jattn/core/paths.py jattn/core/progress.py jattn/core/shares.py \
-  jattn/core/yaml_file.py jattn/execution.py jattn/registry.py jattn/world/__init__.py jattn/world/bullet.py
+  jattn/artifacts/kinds.py jattn/artifacts/provenance.py jattn/artifacts/run_folder.py \
+  jattn/artifacts/store.py jattn/cli.py jattn/config/__init__.py jattn/config/attention.py \
+  jattn/config/caregiver.py jattn/config/fields.py jattn/config/loader.py jattn/config/reaching.py \
+  jattn/config/schema.py jattn/config/world.py jattn/core/__init__.py jattn/core/errors.py \
+  jattn/core/names.py jattn/core/paths.py jattn/core/progress.py jattn/core/yaml_file.py jattn/execution.py \
+  jattn/registry.py jattn/world/__init__.py jattn/world/bullet.py
 
 # babble: Motor babbling: random arm poses, the hand located by stereo vision.
 TARGET_babble := $(RUNDIR)/babble.npz
@@ -88,14 +88,14 @@ $(RUNDIR)/figures/reach_curve.png: $(RUNDIR)/reach_curve.npz $(SOURCES_draw_reac
 # collect-headpose: Point for simulated caregivers, track their heads, measure the social delay; Figs 4-5.
 # Also writes figures/fig4.png, figures/fig5.png.
 TARGET_collect_headpose := $(RUNDIR)/headpose.npz
-SOURCES_collect_headpose := $(SOURCES_cli) jattn/core/geometry.py jattn/core/headset.py \
-  jattn/core/seeding.py jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py \
-  jattn/episodes/audience.py jattn/episodes/calibration.py jattn/episodes/robot_led.py \
-  jattn/episodes/session.py jattn/episodes/stillness.py jattn/episodes/tracking.py \
-  jattn/learning/__init__.py jattn/learning/attention.py jattn/learning/forward_model.py \
-  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/social_delay.py \
-  jattn/learning/toy_choice.py jattn/perception/__init__.py jattn/perception/blobs.py \
-  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+SOURCES_collect_headpose := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/geometry.py \
+  jattn/core/headset.py jattn/core/seeding.py jattn/core/shares.py jattn/core/streams.py \
+  jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
+  jattn/episodes/robot_led.py jattn/episodes/session.py jattn/episodes/stillness.py \
+  jattn/episodes/tracking.py jattn/learning/__init__.py jattn/learning/attention.py \
+  jattn/learning/forward_model.py jattn/learning/rbfn.py jattn/learning/reaching.py \
+  jattn/learning/social_delay.py jattn/learning/toy_choice.py jattn/perception/__init__.py \
+  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
   jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
   jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
   jattn/stages/__init__.py jattn/stages/collect_headpose.py jattn/world/caregiver.py jattn/world/frames.py \
@@ -115,9 +115,9 @@ $(RUNDIR)/figures/fig4.png: $(RUNDIR)/headpose.npz $(SOURCES_draw_collect_headpo
 # train-rbfn: Train the joint-attention networks (head pose -> toy), spread and goal by CV; Fig. 6.
 # Also writes figures/fig6.png.
 TARGET_train_rbfn := $(RUNDIR)/rbfn.npz
-SOURCES_train_rbfn := $(SOURCES_cli) jattn/artifacts/rbfn.py jattn/core/seeding.py \
-  jattn/learning/__init__.py jattn/learning/attention.py jattn/learning/rbfn.py jattn/stages/__init__.py \
-  jattn/stages/train_rbfn.py
+SOURCES_train_rbfn := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/artifacts/rbfn.py \
+  jattn/core/seeding.py jattn/core/shares.py jattn/learning/__init__.py jattn/learning/attention.py \
+  jattn/learning/rbfn.py jattn/stages/__init__.py jattn/stages/train_rbfn.py
 $(RUNDIR)/rbfn.npz: $(RUNDIR)/headpose.npz $(call section,run rbfn) $(SOURCES_train_rbfn)
 	$(JATTN) train-rbfn $(COMMON)
 
@@ -131,34 +131,34 @@ $(RUNDIR)/figures/fig6.png: $(RUNDIR)/rbfn.npz $(SOURCES_draw_train_rbfn)
 # evaluate: The paper's protocols with peers and the Bayes bound, the closed loop; Fig. 7, report.md.
 # Also writes figures/fig7.png, report.md.
 TARGET_evaluate := $(RUNDIR)/evaluation.npz
-SOURCES_evaluate := $(SOURCES_cli) jattn/artifacts/rbfn.py jattn/core/geometry.py jattn/core/headset.py \
-  jattn/core/seeding.py jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py \
-  jattn/episodes/audience.py jattn/episodes/caregiver_led.py jattn/episodes/robot_led.py \
-  jattn/episodes/tracking.py jattn/evaluation/__init__.py jattn/evaluation/bayes.py \
-  jattn/evaluation/closed_loop.py jattn/evaluation/intervals.py jattn/evaluation/peers.py \
-  jattn/evaluation/protocols.py jattn/learning/__init__.py jattn/learning/attention.py \
-  jattn/learning/forward_model.py jattn/learning/rbfn.py jattn/learning/reaching.py \
-  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
-  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/stages/__init__.py jattn/stages/evaluate.py jattn/world/caregiver.py jattn/world/frames.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
-  jattn/world/subjects.py jattn/world/sway.py
+SOURCES_evaluate := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/artifacts/rbfn.py \
+  jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py jattn/core/shares.py \
+  jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py \
+  jattn/episodes/caregiver_led.py jattn/episodes/robot_led.py jattn/episodes/tracking.py \
+  jattn/evaluation/__init__.py jattn/evaluation/bayes.py jattn/evaluation/closed_loop.py \
+  jattn/evaluation/intervals.py jattn/evaluation/peers.py jattn/evaluation/protocols.py \
+  jattn/learning/__init__.py jattn/learning/attention.py jattn/learning/forward_model.py \
+  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/social_delay.py \
+  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
+  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
+  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/evaluate.py jattn/world/caregiver.py \
+  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
+  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/evaluation.npz: $(RUNDIR)/headpose.npz $(RUNDIR)/rbfn.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointing.npz $(RUNDIR)/babble.npz $(call section,run world point caregiver collect rbfn evaluate) $(SOURCES_evaluate)
 	$(JATTN) evaluate $(COMMON)
 
 # evaluate's figures, drawn again alone when their code changed, and after learners, which they also read.
 FIGURES_evaluate := $(RUNDIR)/figures/fig7.png $(RUNDIR)/report.md
 SOURCES_draw_evaluate := $(SOURCES_cli) data/earlier_world.yaml data/noiseless_world.yaml data/paper.yaml \
-  jattn/artifacts/rbfn.py jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py \
-  jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py \
-  jattn/episodes/calibration.py jattn/episodes/caregiver_frames.py jattn/episodes/people.py \
-  jattn/episodes/robot_led.py jattn/episodes/stillness.py jattn/episodes/tracking.py \
-  jattn/episodes/visits.py jattn/figures/__init__.py jattn/figures/active_report.py \
-  jattn/figures/attention.py jattn/figures/learners_report.py jattn/figures/plots.py jattn/figures/report.py \
-  jattn/figures/social_delay.py jattn/figures/sweep_report.py jattn/figures/text.py \
-  jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
+  jattn/artifacts/headpose.py jattn/artifacts/rbfn.py jattn/core/geometry.py jattn/core/headset.py \
+  jattn/core/seeding.py jattn/core/shares.py jattn/core/streams.py jattn/core/timing.py \
+  jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
+  jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
+  jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py jattn/figures/__init__.py \
+  jattn/figures/active_report.py jattn/figures/attention.py jattn/figures/learners_report.py \
+  jattn/figures/plots.py jattn/figures/report.py jattn/figures/social_delay.py jattn/figures/sweep_report.py \
+  jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
   jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
   jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
   jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
@@ -175,15 +175,15 @@ $(RUNDIR)/figures/fig7.png $(RUNDIR)/report.md &: $(RUNDIR)/evaluation.npz $(RUN
 
 # tune-learners: The same random search of every learner's unsourced parameters, on seeds the comparison does not report.
 TARGET_tune_learners := $(RUNDIR)/learners_tuning.npz
-SOURCES_tune_learners := $(SOURCES_cli) jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py \
-  jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py \
-  jattn/episodes/calibration.py jattn/episodes/caregiver_frames.py jattn/episodes/people.py \
-  jattn/episodes/robot_led.py jattn/episodes/stillness.py jattn/episodes/tracking.py \
-  jattn/episodes/visits.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
-  jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
-  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
-  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
-  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+SOURCES_tune_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/geometry.py \
+  jattn/core/headset.py jattn/core/seeding.py jattn/core/shares.py jattn/core/streams.py \
+  jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
+  jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
+  jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py jattn/learning/__init__.py \
+  jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
+  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
+  jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
+  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
   jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
   jattn/race/__init__.py jattn/race/course.py jattn/race/engine.py jattn/race/experience.py \
   jattn/race/learner.py jattn/race/learners/__init__.py jattn/race/learners/active.py \
@@ -198,14 +198,14 @@ $(RUNDIR)/learners_tuning.npz: $(RUNDIR)/reach_model.npz $(call section,run worl
 # compare-learners: The active, passive and reinforcement learners on one statistical world; Fig. 8.
 # Also writes figures/fig8.png, figures/fig8_control.png.
 TARGET_compare_learners := $(RUNDIR)/learners.npz
-SOURCES_compare_learners := $(SOURCES_cli) jattn/core/geometry.py jattn/core/headset.py \
-  jattn/core/seeding.py jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py \
-  jattn/episodes/audience.py jattn/episodes/calibration.py jattn/episodes/caregiver_frames.py \
-  jattn/episodes/people.py jattn/episodes/robot_led.py jattn/episodes/stillness.py \
-  jattn/episodes/tracking.py jattn/episodes/visits.py jattn/evaluation/__init__.py \
-  jattn/evaluation/intervals.py jattn/learning/__init__.py jattn/learning/active.py \
-  jattn/learning/attention.py jattn/learning/forward_model.py jattn/learning/gaze_session.py \
-  jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
+SOURCES_compare_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/geometry.py \
+  jattn/core/headset.py jattn/core/seeding.py jattn/core/shares.py jattn/core/streams.py \
+  jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
+  jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
+  jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py \
+  jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/learning/__init__.py \
+  jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
+  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
   jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
   jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
   jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
@@ -222,8 +222,9 @@ $(RUNDIR)/learners.npz: $(RUNDIR)/reach_model.npz $(call section,run world point
 # compare-learners's figures, drawn again alone when their code changed.
 FIGURES_compare_learners := $(RUNDIR)/figures/fig8.png
 SOURCES_draw_compare_learners := $(SOURCES_cli) data/earlier_world.yaml data/noiseless_world.yaml \
-  data/paper.yaml jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py jattn/core/streams.py \
-  jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
+  data/paper.yaml jattn/artifacts/headpose.py jattn/core/geometry.py jattn/core/headset.py \
+  jattn/core/seeding.py jattn/core/shares.py jattn/core/streams.py jattn/core/timing.py \
+  jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
   jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
   jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py \
   jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/figures/__init__.py \
@@ -247,20 +248,20 @@ $(RUNDIR)/figures/fig8.png: $(RUNDIR)/learners.npz $(SOURCES_draw_compare_learne
 # active: Toy-choice policies against uniform and the stopping rule, on one statistical world per seed; active_curve.png.
 # Also writes figures/active_curve.png.
 TARGET_active := $(RUNDIR)/active.npz
-SOURCES_active := $(SOURCES_cli) jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py \
-  jattn/core/streams.py jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py \
-  jattn/episodes/calibration.py jattn/episodes/people.py jattn/episodes/robot_led.py \
-  jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py \
-  jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/learning/__init__.py \
-  jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
-  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/social_delay.py \
-  jattn/learning/toy_choice.py jattn/perception/__init__.py jattn/perception/blobs.py \
-  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/stages/__init__.py jattn/stages/active.py jattn/world/caregiver.py jattn/world/frames.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
-  jattn/world/subjects.py jattn/world/sway.py
+SOURCES_active := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/geometry.py jattn/core/headset.py \
+  jattn/core/seeding.py jattn/core/shares.py jattn/core/streams.py jattn/core/timing.py \
+  jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
+  jattn/episodes/people.py jattn/episodes/robot_led.py jattn/episodes/stillness.py \
+  jattn/episodes/tracking.py jattn/episodes/visits.py jattn/evaluation/__init__.py \
+  jattn/evaluation/intervals.py jattn/learning/__init__.py jattn/learning/active.py \
+  jattn/learning/attention.py jattn/learning/forward_model.py jattn/learning/rbfn.py \
+  jattn/learning/reaching.py jattn/learning/social_delay.py jattn/learning/toy_choice.py \
+  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
+  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
+  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/active.py jattn/world/caregiver.py \
+  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
+  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/active.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn active) $(SOURCES_active)
 	$(JATTN) active $(COMMON)
 

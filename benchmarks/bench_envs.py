@@ -28,7 +28,7 @@ import numpy as np
 import yaml
 
 import jattn.envs  # noqa: F401  (registers the environments)
-from jattn.artifacts import library_versions
+from jattn.artifacts.provenance import library_versions
 
 RESULT = Path(__file__).resolve().parent / "results" / "envs.yaml"
 

@@ -28,7 +28,7 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from jattn.artifacts import Artifact  # noqa: E402
+from jattn.artifacts.store import Artifact  # noqa: E402
 from jattn.config import load_config  # noqa: E402
 from jattn.stages import babble, point, train_reach  # noqa: E402
 

@@ -245,9 +245,11 @@ def import_headpose(
     train-rbfn and evaluate (which then skip what needs the simulator)."""
     import numpy as np
 
-    from jattn.artifacts import headpose_csv, sha256_file, write_artifact
+    from jattn.artifacts import headpose_csv
+    from jattn.artifacts.digests import sha256_file
     from jattn.artifacts.kinds import HEADPOSE
     from jattn.artifacts.run_folder import writing
+    from jattn.artifacts.store import write_artifact
     from jattn.core.paths import run_folder
 
     cfg = _load_config({"config": config, "set_": set_, "seed": seed, "run": run}, [])

@@ -8,8 +8,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from jattn.artifacts import Artifact, write_artifact
 from jattn.artifacts.run_folder import writing
+from jattn.artifacts.store import Artifact, write_artifact
 from jattn.config import Config
 from jattn.core.progress import Progress, no_progress
 from jattn.registry import Stage, resolve

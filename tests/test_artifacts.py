@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 import yaml
 
-from jattn.artifacts import atomic_write_bytes, load_artifact, npz_bytes, sha256_file, write_artifact
+from jattn.artifacts.digests import npz_bytes, sha256_file
+from jattn.artifacts.store import atomic_write_bytes, load_artifact, write_artifact
 from jattn.core.errors import InputError
 
 

@@ -65,6 +65,18 @@ def test_help_lists_every_stage(capsys):
         assert built in out
 
 
+def test_the_command_line_imports_no_heavy_library_until_a_command_runs():
+    """``jattn --help`` reads the registry and the artifact kinds, and imports none of numpy,
+    PyYAML, PyBullet, OpenCV, matplotlib, SciPy or scikit-learn (docs/design.md §7)."""
+    import subprocess
+    import sys
+
+    code = ("import sys, jattn.cli; print(sorted(m for m in ('numpy', 'yaml', 'pybullet', 'cv2', 'matplotlib', "
+            "'scipy', 'sklearn') if m in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0 and done.stdout.strip() == "[]", done.stdout + done.stderr
+
+
 def test_babble_end_to_end_on_the_ci_config(capsys, in_tmp):
     code, out, err = _run(capsys, "babble", "--config", str(CI_CONFIG), "--quiet")
     assert code == 0, err

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 import jattn.artifacts.store as artifacts
-from jattn.artifacts import read_header, write_artifact
 from jattn.artifacts.kinds import BABBLE
 from jattn.artifacts.run_folder import prepare
+from jattn.artifacts.store import read_header, write_artifact
 from jattn.cli import main
 from jattn.core.errors import InputError
 from tests.conftest import CI_CONFIG, ROOT

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from jattn.artifacts import atomic_write_bytes
+from jattn.artifacts.store import atomic_write_bytes
 from jattn.core.errors import InputError
 
 COLUMNS = ("subject", "split", "head_x", "head_y", "head_z", "toy", "toy_x_m", "toy_y_m", "toy_z_m",

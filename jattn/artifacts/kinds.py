@@ -10,13 +10,13 @@ major with the command to rerun (``docs/artifacts.md``).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import importlib
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
-from jattn.artifacts.headpose import Samples
-from jattn.artifacts.store import Artifact, load_artifact
+if TYPE_CHECKING:
+    from jattn.artifacts.store import Artifact
 
 
 class Sections(Protocol):
@@ -44,7 +44,9 @@ class Kind:
     writer: str  # the command that writes it (named in every "rerun" message)
     sections: tuple[str, ...]  # the config sections it is made with (its header records them)
     upstream: tuple[Upstream, ...] = ()
-    reader: Callable[[dict[str, Any]], Any] | None = None  # its arrays as a typed view, where one exists
+    # Its arrays as a typed view, where one exists: "module:Class.method" of (arrays) -> view,
+    # named, not imported, so that the command line's help needs no numpy.
+    reader: str | None = None
 
     @property
     def schema(self) -> str:
@@ -59,6 +61,8 @@ class Kind:
         """The artifact in ``run_dir``, checked (``load_artifact``): with ``config``, current for
         it -- made with the same ``sections`` (default: all of its own). ``name``: a file of this
         kind under another name (a copy beside it)."""
+        from jattn.artifacts.store import load_artifact  # numpy: only once an artifact is read
+
         wanted = config.section(*(self.sections if sections is None else sections)) if config else None
         return load_artifact(run_dir, name or self.name, self.schema, wanted, rerun=self.rerun)
 
@@ -66,7 +70,11 @@ class Kind:
         """The artifact's arrays through this kind's typed reader."""
         if self.reader is None:
             raise TypeError(f"{self.name} has no typed reader; use its arrays")
-        return self.reader(artifact.arrays)
+        module, _, path = self.reader.partition(":")
+        read: Any = importlib.import_module(module)
+        for part in path.split("."):
+            read = getattr(read, part)
+        return read(artifact.arrays)
 
 
 BABBLE = Kind("babble", 1, "babble", ("run", "world", "babble"))
@@ -77,7 +85,8 @@ REACH_CURVE = Kind("reach_curve", 1, "reach-curve",
                    ("run", "world", "babble", "forward_model", "point", "curve"))
 # 3: latencies, not delays, per subject; per-episode toy records and head turns.
 HEADPOSE = Kind("headpose", 3, "collect-headpose", ("run", "world", "point", "caregiver", "collect"),
-                (Upstream(POINTING, to_run=False), Upstream(REACH_MODEL)), reader=Samples.from_arrays)
+                (Upstream(POINTING, to_run=False), Upstream(REACH_MODEL)),
+                reader="jattn.artifacts.headpose:Samples.from_arrays")
 RBFN = Kind("rbfn", 1, "train-rbfn", ("run", "rbfn"), (Upstream(HEADPOSE),))
 # 2: the closed loop read by the mixed network too.
 EVALUATION = Kind(

@@ -17,6 +17,7 @@ stage's single stream, ``generator(seed, "train-rbfn")``, is named where it is d
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
@@ -24,19 +25,26 @@ from jattn.core.seeding import generator
 
 
 @dataclass(frozen=True)
-class RaceStreams:
-    """The streams of one seed of the learners' race."""
+class _Streams:
+    """The streams of one seed under one prefix: ``<prefix>/<what it draws>``."""
 
     seed: int
-    PREFIX = "compare-learners"
+    PREFIX: ClassVar[str] = ""
 
     def _named(self, name: str) -> np.random.Generator:
         return generator(self.seed, f"{self.PREFIX}/{name}")
 
     @property
     def camera(self) -> tuple[int, str]:
-        """The seed of Nico's camera noise in the race's scene (``Scene(camera_seed=...)``)."""
+        """The seed of Nico's camera noise in its scene (``Scene(camera_seed=...)``)."""
         return self.seed, self.PREFIX
+
+
+@dataclass(frozen=True)
+class RaceStreams(_Streams):
+    """The streams of one seed of the learners' race."""
+
+    PREFIX: ClassVar[str] = "compare-learners"
 
     def people(self) -> np.random.Generator:
         """Her population draws: the seed's caregivers."""
@@ -91,19 +99,10 @@ class RaceStreams:
 
 
 @dataclass(frozen=True)
-class ActiveStreams:
+class ActiveStreams(_Streams):
     """The streams of one seed of ``jattn active``: Nico choosing its toys."""
 
-    seed: int
-    PREFIX = "active"
-
-    def _named(self, name: str) -> np.random.Generator:
-        return generator(self.seed, f"{self.PREFIX}/{name}")
-
-    @property
-    def camera(self) -> tuple[int, str]:
-        """The seed of Nico's camera noise in the scene (``Scene(camera_seed=...)``)."""
-        return self.seed, self.PREFIX
+    PREFIX: ClassVar[str] = "active"
 
     def calibration(self) -> np.random.Generator:
         """The tracker's noise while the people are calibrated and watched sitting still."""
@@ -136,15 +135,11 @@ class ActiveStreams:
 
 
 @dataclass(frozen=True)
-class CollectStreams:
+class CollectStreams(_Streams):
     """The streams of ``collect-headpose``'s session, each caregiver's her own (so that caregivers
     can be visited in any process and order)."""
 
-    seed: int
-    PREFIX = "collect-headpose"
-
-    def _named(self, name: str) -> np.random.Generator:
-        return generator(self.seed, f"{self.PREFIX}/{name}")
+    PREFIX: ClassVar[str] = "collect-headpose"
 
     def subjects(self) -> np.random.Generator:
         """The generated subjects (``collect.extra_subjects``)."""

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.evaluation.intervals import t_interval
 from jattn.figures.plots import pyplot, save

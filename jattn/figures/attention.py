@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from jattn.artifacts import Artifact
 from jattn.artifacts.rbfn import MIXED, training_rows
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.figures.plots import pyplot, save
 

@@ -7,8 +7,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from jattn.artifacts import Artifact
 from jattn.artifacts.pointing import TOY, final_poses
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.figures.images import label, write_png
 from jattn.world.nico.model import Gaze

@@ -7,7 +7,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from jattn.artifacts import atomic_write_bytes
+from jattn.artifacts.store import atomic_write_bytes
 
 
 def write_png(path: Path, image_rgb: np.ndarray) -> Path:

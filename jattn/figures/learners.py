@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.core.timing import FRAME_S
 from jattn.evaluation.intervals import t_interval

@@ -5,7 +5,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-from jattn.artifacts import atomic_write_bytes
+from jattn.artifacts.store import atomic_write_bytes
 
 
 def pyplot():

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from jattn.artifacts import Artifact, atomic_write_bytes, read_header
+from jattn.artifacts.store import Artifact, atomic_write_bytes, read_header
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.paths import data_file

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.figures.plots import pyplot, save
 from jattn.learning.social_delay import box_filter, head_speed_deg_s

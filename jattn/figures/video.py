@@ -37,8 +37,8 @@ from pathlib import Path
 
 import numpy as np
 
-from jattn.artifacts import Artifact
 from jattn.artifacts.rbfn import MIXED
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress

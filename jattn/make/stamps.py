@@ -17,7 +17,7 @@ from pathlib import Path
 
 import yaml
 
-from jattn.artifacts import atomic_write_bytes
+from jattn.artifacts.store import atomic_write_bytes
 from jattn.config import Config, load_config
 from jattn.core.errors import InputError
 

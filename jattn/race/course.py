@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import Config, SubjectConfig
 from jattn.core.errors import InputError
 from jattn.core.streams import RaceStreams

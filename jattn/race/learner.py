@@ -42,7 +42,7 @@ class Learner(Protocol):
 @dataclass(frozen=True)
 class Lane:
     """Where one learner runs: the course, the caregivers it learns from (``group``, the
-    ``index``-th of its ``setting``'s groups) and the config its world was made with."""
+    ``index``-th of its ``setting``'s groups) and the config its course was made with."""
 
     config: Config
     course: Course

@@ -32,7 +32,7 @@ import time
 import numpy as np
 from joblib import Parallel, delayed
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress

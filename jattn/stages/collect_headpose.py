@@ -30,7 +30,7 @@ import time
 
 import numpy as np
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import CaregiverConfig, CollectConfig, Config
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress

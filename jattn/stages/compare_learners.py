@@ -39,7 +39,7 @@ import time
 import numpy as np
 from joblib import Parallel, delayed
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.core.progress import Progress, no_progress
 from jattn.evaluation.intervals import crossings, factor_summary, level_summary, t_interval

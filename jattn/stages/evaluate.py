@@ -21,9 +21,9 @@ import time
 import numpy as np
 from joblib import Parallel, delayed
 
-from jattn.artifacts import Artifact
 from jattn.artifacts.headpose import Samples, extraction_frame, mixed_training_rows
 from jattn.artifacts.rbfn import MIXED
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.geometry import angle_deg

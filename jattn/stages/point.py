@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jattn.artifacts import Artifact
 from jattn.artifacts.pointing import FAR, GIVEN, REACHABLE, TOY, given_targets
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.geometry import angles_from_ray_deg

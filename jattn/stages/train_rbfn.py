@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from jattn.artifacts import Artifact
 from jattn.artifacts.headpose import Samples, check_mixed_training, mixed_training_rows
 from jattn.artifacts.rbfn import MIXED
+from jattn.artifacts.store import Artifact
 from jattn.config import Config, RbfnConfig
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress

@@ -34,7 +34,7 @@ import numpy as np
 from joblib import Parallel, delayed
 from scipy.stats import qmc
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress

@@ -11,7 +11,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from jattn.artifacts import atomic_write_bytes, git_state, read_header
+from jattn.artifacts.provenance import git_state
+from jattn.artifacts.store import atomic_write_bytes, read_header
 from jattn.core.paths import run_folder
 from jattn.evaluation.intervals import t_interval
 from jattn.sweep.runner import Outcome

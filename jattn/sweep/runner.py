@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from jattn.artifacts import atomic_write_bytes, commit_files, link_artifact, link_file
+from jattn.artifacts.store import atomic_write_bytes, commit_files, link_artifact, link_file
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.paths import runs

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from matplotlib.image import imread
 
-from jattn.artifacts import load_artifact
 from jattn.artifacts.kinds import HEADPOSE, POINTING, REACH_MODEL
 from jattn.artifacts.pointing import FAR, REACHABLE, TOY
+from jattn.artifacts.store import load_artifact
 from jattn.cli import main
 from jattn.core.geometry import angles_from_ray_deg
 from jattn.world.subjects import observed_toy

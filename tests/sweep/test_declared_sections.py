@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from threadpoolctl import threadpool_limits
 
-from jattn.artifacts import Artifact
+from jattn.artifacts.store import Artifact
 from jattn.config import Config, load_config
 from jattn.core.progress import no_progress
 from jattn.registry import STAGES, resolve

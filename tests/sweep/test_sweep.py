@@ -438,7 +438,7 @@ def test_a_file_a_worker_sends_back_that_is_not_the_stage_s_is_refused(tmp_path,
     from jattn.sweep.runner import _on_cluster
 
     monkeypatch.setitem(sys.modules, "distributed", types.SimpleNamespace(as_completed=iter))
-    from jattn.artifacts import npz_bytes, sha256_bytes
+    from jattn.artifacts.digests import npz_bytes, sha256_bytes
 
     payload = npz_bytes({"a": np.arange(3)})
     header = f"schema: jattn.babble/1\nnpz_sha256: {sha256_bytes(payload)}\n".encode()
