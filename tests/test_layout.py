@@ -103,5 +103,7 @@ def test_each_learner_of_the_race_has_one_name_and_each_curve_one_key():
     keys = [item.artifact_key for item in registry.LEARNERS]
     runs = [run.key for _, run in registry.runs()]
     assert len(set(names)) == len(names) and len(set(keys)) == len(keys) and len(set(runs)) == len(runs)
-    for item in registry.LEARNERS:
-        assert registry.entry(item.name) is item is registry.entry(item.artifact_key)
+    for item, run in registry.runs():
+        assert registry.entry(item.name) is item is registry.of_run(run.key)
+    with pytest.raises(KeyError):
+        registry.entry("rl")  # an artifact's key is not a second name of the learner

@@ -10,7 +10,6 @@ major with the command to rerun (``docs/artifacts.md``).
 
 from __future__ import annotations
 
-import importlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
@@ -44,9 +43,6 @@ class Kind:
     writer: str  # the command that writes it (named in every "rerun" message)
     sections: tuple[str, ...]  # the config sections it is made with (its header records them)
     upstream: tuple[Upstream, ...] = ()
-    # Its arrays as a typed view, where one exists: "module:Class.method" of (arrays) -> view,
-    # named, not imported, so that the command line's help needs no numpy.
-    reader: str | None = None
 
     @property
     def schema(self) -> str:
@@ -66,16 +62,6 @@ class Kind:
         wanted = config.section(*(self.sections if sections is None else sections)) if config else None
         return load_artifact(run_dir, name or self.name, self.schema, wanted, rerun=self.rerun)
 
-    def view(self, artifact: Artifact) -> Any:
-        """The artifact's arrays through this kind's typed reader."""
-        if self.reader is None:
-            raise TypeError(f"{self.name} has no typed reader; use its arrays")
-        module, _, path = self.reader.partition(":")
-        read: Any = importlib.import_module(module)
-        for part in path.split("."):
-            read = getattr(read, part)
-        return read(artifact.arrays)
-
 
 BABBLE = Kind("babble", 1, "babble", ("run", "world", "babble"))
 REACH_MODEL = Kind("reach_model", 1, "train-reach", ("run", "world", "babble", "forward_model"),
@@ -85,8 +71,7 @@ REACH_CURVE = Kind("reach_curve", 1, "reach-curve",
                    ("run", "world", "babble", "forward_model", "point", "curve"))
 # 3: latencies, not delays, per subject; per-episode toy records and head turns.
 HEADPOSE = Kind("headpose", 3, "collect-headpose", ("run", "world", "point", "caregiver", "collect"),
-                (Upstream(POINTING, to_run=False), Upstream(REACH_MODEL)),
-                reader="jattn.artifacts.headpose:Samples.from_arrays")
+                (Upstream(POINTING, to_run=False), Upstream(REACH_MODEL)))
 RBFN = Kind("rbfn", 1, "train-rbfn", ("run", "rbfn"), (Upstream(HEADPOSE),))
 # 2: the closed loop read by the mixed network too.
 EVALUATION = Kind(

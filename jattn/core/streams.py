@@ -177,10 +177,14 @@ def camera_exposure(camera_seed: tuple[int, str], frame: int) -> np.random.Gener
     return generator(seed, f"{purpose}/camera/{frame}")
 
 
+def _in_its_scene(seed: int, name: str) -> tuple[np.random.Generator, tuple[int, str]]:
+    """A stream and the camera seed of the scene of its own it is drawn in, both of one name."""
+    return generator(seed, name), (seed, name)
+
+
 def reach_curve_seed(seed: int, index: int) -> tuple[np.random.Generator, tuple[int, str]]:
     """``reach-curve``'s babbling seed ``index``: (its models' draws, its scene's camera seed)."""
-    name = f"reach-curve/seed-{index}"
-    return generator(seed, name), (seed, name)
+    return _in_its_scene(seed, f"reach-curve/seed-{index}")
 
 
 def evaluate_repeat(seed: int, repeat: int) -> np.random.Generator:
@@ -190,12 +194,10 @@ def evaluate_repeat(seed: int, repeat: int) -> np.random.Generator:
 
 def closed_loop_trials(seed: int, index: int) -> tuple[np.random.Generator, tuple[int, str]]:
     """``evaluate``'s closed-loop trials with caregiver ``index``: (her draws, its scene's camera seed)."""
-    name = f"evaluate/closed-loop/{index}"
-    return generator(seed, name), (seed, name)
+    return _in_its_scene(seed, f"evaluate/closed-loop/{index}")
 
 
 def closed_loop_film(seed: int, subject: str) -> tuple[np.random.Generator, tuple[int, str]]:
     """``jattn video``'s closed-loop trial with ``subject``: (her draws, its scene's camera seed)."""
-    name = f"video/closed-loop/{subject}"
-    return generator(seed, name), (seed, name)
+    return _in_its_scene(seed, f"video/closed-loop/{subject}")
 

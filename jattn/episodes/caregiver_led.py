@@ -44,28 +44,27 @@ def watch_her(robot: Robot, audience: Audience, toy_m: np.ndarray, settings: Eva
                                    onset, onset, rng)
     times = np.arange(0.0, onset + settings.closed_loop_watch_s + 1e-9, FRAME_S)
     truth = plan.directions_at(times)
-    seen: list[Watch] = []  # what Nico read, once it has
-    tracked_so_far = np.full_like(truth, np.nan)
-    neutral: list[np.ndarray] = []  # her pose before she turns, once Nico has it
+    read: Watch | None = None  # what Nico read, once it has
+    neutral: np.ndarray | None = None  # her pose before she turned, as Nico tracked it
 
-    def read(frame: int, pose: np.ndarray) -> bool:
+    def settled(frame: int, tracked: np.ndarray) -> bool:
         """Each frame: shown to the watcher; from her decision on, whether her head has settled."""
-        tracked_so_far[frame] = pose
+        nonlocal read, neutral
         if watcher is not None:
-            watcher.frame(robot, frame, True, pose)
+            watcher.frame(robot, frame, True, tracked[frame])
         if times[frame] < onset:
             return False
-        if not neutral:
-            before = tracked_so_far[:frame][np.all(np.isfinite(tracked_so_far[:frame]), axis=1)]
+        if neutral is None:
+            before = tracked[:frame][np.all(np.isfinite(tracked[:frame]), axis=1)]
             if not len(before):
-                seen.append(Watch(None, np.nan, truth[-1]))
+                read = Watch(None, np.nan, truth[-1])
                 return True
-            neutral.append(before.mean(axis=0) / np.linalg.norm(before.mean(axis=0)))
-        settled = settled_pose(tracked_so_far[:frame + 1], neutral[0], settings.settle_away_deg,
-                               settings.settle_window_frames, settings.settle_deg)
-        if settled is not None:
-            seen.append(Watch(settled, float(times[frame] - onset), truth[frame]))
-        return settled is not None
+            neutral = before.mean(axis=0) / np.linalg.norm(before.mean(axis=0))
+        pose = settled_pose(tracked[:frame + 1], neutral, settings.settle_away_deg,
+                            settings.settle_window_frames, settings.settle_deg)
+        if pose is not None:
+            read = Watch(pose, float(times[frame] - onset), truth[frame])
+        return pose is not None
 
-    follow(robot, audience.person, truth, after=read)
-    return seen[0] if seen else Watch(None, np.nan, truth[-1])
+    follow(robot, audience.person, truth, after=settled)
+    return read if read is not None else Watch(None, np.nan, truth[-1])

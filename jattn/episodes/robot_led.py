@@ -120,9 +120,9 @@ def point_for(robot: Robot, audience: Audience, table: Table, rng: np.random.Gen
         def pose(frame: int) -> None:
             robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[frame], start_s, retract_s, settings))
 
-        def show(frame: int, pose_now: np.ndarray) -> bool:
+        def show(frame: int, tracked_now: np.ndarray) -> bool:
             if watcher is not None:
-                watcher.frame(robot, frame, bool(watching[frame]), pose_now)
+                watcher.frame(robot, frame, bool(watching[frame]), tracked_now[frame])
             return False
 
         tracked = follow(robot, audience.person, truth.directions, frames=frames, tracking=watching & track,

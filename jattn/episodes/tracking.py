@@ -27,8 +27,8 @@ def follow(robot: Robot, person: CaregiverBody, directions: np.ndarray, *, look_
         frames: the frames to show, in order (default all of them).
         tracking: (T,) the frames Nico tracks her in (default every frame shown).
         before: called with each frame before her head is turned (e.g. to pose the arm).
-        after: called with each frame and its tracked pose before the frame ends; True stops
-            the loop once this frame has ended.
+        after: called with each frame and the poses tracked so far (T, 3) before the frame ends;
+            True stops the loop once this frame has ended.
     """
     if look_at_m is not None:
         robot.look_at(look_at_m)
@@ -39,7 +39,7 @@ def follow(robot: Robot, person: CaregiverBody, directions: np.ndarray, *, look_
         person.face(directions[frame])
         if tracking is None or tracking[frame]:
             tracked[frame] = robot.track_head()
-        stop = after(frame, tracked[frame]) if after is not None else False
+        stop = after(frame, tracked) if after is not None else False
         robot.scene.frame()
         if stop:
             break

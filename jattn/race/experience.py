@@ -14,7 +14,7 @@ import numpy as np
 
 from jattn.core.timing import FRAME_S
 from jattn.race.learner import FRAMES, POINTS
-from jattn.race.registry import runs
+from jattn.race.registry import of_run, runs
 
 
 def raced() -> list[tuple[str, str]]:
@@ -25,7 +25,7 @@ def raced() -> list[tuple[str, str]]:
 def experience(arrays: dict[str, np.ndarray], key: str, setting: str, unit: str) -> np.ndarray:
     """The checkpoints of the run ``key`` as (seeds, checkpoints) of her gaze events (``unit``
     "events") or of seconds of her time ("time")."""
-    item = next(item for item, run in runs() if run.key == key)
+    item = of_run(key)
     steps = np.broadcast_to(arrays[f"checkpoints_{item.artifact_key}_{setting}"].astype(float),
                             arrays[f"accuracy_{key}_{setting}"].shape)
     if item.unit == FRAMES:
@@ -35,11 +35,6 @@ def experience(arrays: dict[str, np.ndarray], key: str, setting: str, unit: str)
     # A point lasts as the scene's clock counts it; a passive event as one of her gaze events.
     length_s = arrays["point_s"] if item.unit == POINTS else arrays["gaze_event_s"]
     return steps * length_s[:, None]
-
-
-def checkpoints_key(key: str) -> str:
-    """The learner's key its checkpoints are stored under, for the run ``key``."""
-    return next(item.artifact_key for item, run in runs() if run.key == key)
 
 
 def area_under_curve(checkpoints: np.ndarray, curves: np.ndarray) -> np.ndarray:

@@ -35,9 +35,9 @@ REFERENCE = "active"  # the learner the others' factors are measured against (th
 
 
 def entry(name: str) -> Entry:
-    """The learner named ``name`` (its registry name, or its key in the learners artifact)."""
+    """The learner named ``name``."""
     for item in LEARNERS:
-        if name in (item.name, item.artifact_key):
+        if item.name == name:
             return item
     raise KeyError(f"no learner {name!r} (one of {', '.join(item.name for item in LEARNERS)})")
 
@@ -45,6 +45,14 @@ def entry(name: str) -> Entry:
 def runs() -> list[tuple[Entry, Run]]:
     """Every (learner, condition) raced, in the registry's order."""
     return [(item, run) for item in LEARNERS for run in item.raced]
+
+
+def of_run(key: str) -> Entry:
+    """The learner whose curves the ``learners`` artifact names ``key`` (a run's key)."""
+    for item, run in runs():
+        if run.key == key:
+            return item
+    raise KeyError(f"no raced curve {key!r} (one of {', '.join(run.key for _, run in runs())})")
 
 
 def parameters(item: Entry, values: dict[str, Any], config: Config, where: str) -> Any:

@@ -48,7 +48,7 @@ from jattn.race import registry
 from jattn.race.control import CONTROLS, control_curves
 from jattn.race.course import SETTINGS
 from jattn.race.engine import event_s, race
-from jattn.race.experience import area_under_curve, checkpoints_key, experience
+from jattn.race.experience import area_under_curve, experience
 from jattn.race.learner import FRAMES
 
 
@@ -122,10 +122,10 @@ def _metrics(arrays: dict[str, np.ndarray], levels: tuple[float, ...], toys: int
                      "babbling_samples": babbling_samples,
                      "point_s_mean": float(arrays["point_s"].mean()),
                      "gaze_event_s_mean": float(arrays["gaze_event_s"].mean())}
-    for _, run in registry.runs():
+    for item, run in registry.runs():
         for setting in run.settings:
             name, curves = f"{run.key}_{setting}", arrays[f"accuracy_{run.key}_{setting}"]
-            steps = arrays[f"checkpoints_{checkpoints_key(run.key)}_{setting}"]
+            steps = arrays[f"checkpoints_{item.artifact_key}_{setting}"]
             metrics[f"final_accuracy_{name}"] = _interval(curves[:, -1])
             metrics[f"auc_{name}"] = float(area_under_curve(steps, curves).mean())
             metrics[f"budget_{name}"] = int(steps[-1])

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from jattn.core.streams import RaceStreams
 from jattn.episodes.people import rest_poses
 from jattn.learning.passive import PassiveLearner, PassiveParameters
 from jattn.race.course import Course
@@ -37,7 +36,7 @@ def event_block(course: Course, group: list[int], layout: str, setting: str, blo
     Nico's stereo puts them (n, K, 3) or None when they stay where surveyed) -- and, for the
     2x2 control's labels, the same toys' perceived positions (None likewise)."""
     people = course.people
-    rng = RaceStreams(course.seed).passive_block(layout, setting, group[0], block)
+    rng = course.streams.passive_block(layout, setting, group[0], block)
     toys, count = len(people.toys_true_m), EVENT_BLOCK
     if layout == "moving":
         low = people.toys_true_m.min(axis=0) - MOVING_MARGIN_M
