@@ -7,6 +7,7 @@ change with shading, so a narrow hue window finds each object.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import cv2
@@ -16,6 +17,10 @@ HUE_TOLERANCE = 5  # OpenCV hue units (0-180); our colours are >= 15 units apart
 MIN_SATURATION = 128  # 0-255: the table (~45) and Nico's body (~5) stay below
 MIN_VALUE = 40  # 0-255: very dark pixels have unreliable hue
 MIN_AREA_PX = 3  # smaller components are noise, not objects
+# How far a surface's own hue and saturation may lie outside a mask and its pixels still fall
+# in it (``may_show_as``): 8-bit rounding moves a dark pixel's hue by a few units.
+HUE_SLACK = 4
+SATURATION_SLACK = 32
 
 
 @dataclass(frozen=True)
@@ -37,6 +42,17 @@ def hue_of(rgb: tuple[float, ...]) -> float:
     """OpenCV hue (0-180) of an RGB colour with components in [0, 1]."""
     pixel = np.array([[np.clip(np.asarray(rgb) * 255.0, 0, 255)]], dtype=np.uint8)
     return float(cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0, 0])
+
+
+@functools.lru_cache(maxsize=4096)  # asked of every shape's colour at every culled render
+def may_show_as(rgb: tuple[float, ...], hue: float) -> bool:
+    """Whether a surface of colour ``rgb`` (components in [0, 1]) can have pixels in ``hue``'s
+    mask (``colour_mask``). Ambient and diffuse light scale a colour's three channels alike,
+    which keeps its hue and saturation; the slack covers 8-bit rounding in dark pixels."""
+    pixel = np.array([[np.clip(np.asarray(rgb) * 255.0, 0, 255)]], dtype=np.uint8)
+    own_hue, saturation, _ = (float(c) for c in cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0])
+    gap = abs(own_hue - hue) % 180
+    return min(gap, 180 - gap) <= HUE_TOLERANCE + HUE_SLACK and saturation >= MIN_SATURATION - SATURATION_SLACK
 
 
 def to_hsv(image_rgb: np.ndarray) -> np.ndarray:

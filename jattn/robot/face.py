@@ -15,6 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from jattn.core.headset import MARKERS_H
+from jattn.perception.blobs import hue_of, may_show_as
 from jattn.perception.camera import PinholeCamera
 from jattn.perception.headpose import WINDOW_PX, HeadPose, estimate_head_pose, find_headset
 from jattn.perception.stereo import triangulate
@@ -22,6 +24,11 @@ from jattn.world.scene import Scene
 
 EYES = ("left", "right")
 MAX_STEREO_ERROR_PX = 3.0  # a left/right match worse than this is not the same headset
+_MARKER_HUES = [hue_of(rgb) for _, rgb in MARKERS_H.values()]
+
+
+def _shows_a_marker(rgb: tuple[float, ...]) -> bool:
+    return any(may_show_as(rgb, hue) for hue in _MARKER_HUES)
 
 
 @dataclass
@@ -59,9 +66,14 @@ class FaceTracker:
         self.searches += 1
         self.windows = {}
         cameras = self.cameras()
-        found = [find_headset(self.scene.render_view(self.scene.eye_view(side))) for side in EYES]
-        if any(uv is None for uv in found):
-            return None
+        # Rendered only where a marker's colour can show (``Scene.sought_view``): the same answer.
+        found = []
+        for side in EYES:
+            view = self.scene.sought_view(side, _shows_a_marker)
+            uv = None if view is None else find_headset(self.scene.render_view(view))
+            if uv is None:
+                return None
+            found.append(uv + view.corner_uv)
         points, errors = triangulate(cameras[0], cameras[1], found[0], found[1])
         if not errors[0] <= MAX_STEREO_ERROR_PX:
             return None
@@ -85,7 +97,7 @@ class FaceTracker:
             corner = tuple(int(np.clip(round(c) - WINDOW_PX // 2, 0, top))
                            for c, top in zip(window.centre_uv, highest, strict=True))
             view = scene.window_view(side, corner, (WINDOW_PX, WINDOW_PX))
-            pose = estimate_head_pose(scene.render_view(view), PinholeCamera.of_view(view),
+            pose = estimate_head_pose(scene.render_her(view), PinholeCamera.of_view(view),
                                       window.distance_m)
             self.looks[side] = Look(corner, pose)
             if pose.found:

@@ -19,7 +19,7 @@ from jattn.config import BabbleConfig, GazeConfig, PointConfig, ToyConfig
 from jattn.core.errors import InputError
 from jattn.learning.forward_model import ForwardModel, model_from_arrays
 from jattn.learning.reaching import ReachResult, reach
-from jattn.perception.blobs import hue_of, to_hsv
+from jattn.perception.blobs import hue_of, may_show_as, to_hsv
 from jattn.perception.camera import PinholeCamera
 from jattn.perception.locate import Sighting, locate_ball
 from jattn.robot.face import FaceTracker
@@ -102,10 +102,20 @@ class Robot:
 
     def see_balls(self, balls: dict[str, tuple[tuple[float, ...], float]],
                   images: list[np.ndarray] | None = None) -> dict[str, Sighting]:
-        """Stereo vision looking, in one frame of both eyes (``images``, else rendered now), for
-        balls (name: colour, radius m)."""
-        hsv = [to_hsv(image) for image in (images or self.eye_images())]
-        cameras = self.cameras()
+        """Stereo vision looking, in one frame of both eyes, for balls (name: colour, radius m): in
+        ``images`` (whole), else in what the eyes see now -- rendered only where something of
+        the balls' colours can be (``Scene.sought_view``), which changes the cost, not the answer."""
+        if images is not None:
+            hsv = [to_hsv(image) for image in images]
+            cameras = self.cameras()
+        else:
+            hues = [hue_of(rgb) for rgb, _ in balls.values()]
+            views = [self.scene.sought_view(side, lambda rgb: any(may_show_as(rgb, hue) for hue in hues))
+                     for side in EYES]
+            if any(view is None for view in views):  # an eye in which no such colour can show
+                return {name: Sighting(None, "out_of_view") for name in balls}
+            hsv = [to_hsv(self.scene.render_view(view)) for view in views]
+            cameras = tuple(PinholeCamera.of_view(view) for view in views)
         return {name: locate_ball((hsv[0], hsv[1]), cameras, hue_of(rgb), radius_m)
                 for name, (rgb, radius_m) in balls.items()}
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import tempfile
 import time
+from collections.abc import Callable
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,14 +29,13 @@ import numpy as np
 from jattn.config import WorldConfig
 from jattn.core.streams import camera_exposure
 from jattn.core.timing import FRAME_S
-from jattn.world import sensor
+from jattn.world import culling, furniture, sensor
 from jattn.world.bullet import connect, disconnect
 from jattn.world.caregiver import CaregiverBody
 from jattn.world.frames import robot_to_world, world_to_robot
 from jattn.world.nico import model as nico
 from jattn.world.nico.model import Gaze
 
-TABLE_THICKNESS_M = 0.03
 # Light from above, in front and to Nico's left (world frame); no specular term, so a toy's
 # hue is the same over its whole surface and colour segmentation stays simple.
 LIGHT_DIRECTION_WORLD = (0.4, 0.3, 1.0)
@@ -43,6 +43,9 @@ LIGHT = {"lightAmbientCoeff": 0.55, "lightDiffuseCoeff": 0.45, "lightSpecularCoe
 # The GUI's camera: from Nico's right, a little above, following the hand (and the caregiver).
 GUI_CAMERA = {"cameraYaw": 0.0, "cameraPitch": -25.0}  # yaw 0: looking across Nico from its right
 GUI_DISTANCE_M = {"arm": 0.9, "with caregiver": 1.5}
+# Pixels a culled window keeps beyond the shapes' projected boxes (beyond the sensor's blur),
+# so that a blob touches a window's edge only where that edge is the image's.
+CULL_MARGIN_PX = 2
 
 
 @dataclass(frozen=True)
@@ -54,6 +57,7 @@ class EyeView:
     projection_gl: np.ndarray  # 4x4 row-major
     width_px: int
     height_px: int
+    corner_uv: tuple[int, int] = (0, 0)  # a window's top-left pixel in the whole image
 
 
 class Scene:
@@ -75,6 +79,12 @@ class Scene:
         self.frames = 0  # simulated time, in 10 Hz frames
         self._exposures: tuple[int, np.random.Generator] | None = None  # (frame, its noise)
         self._eye_views: dict[str, EyeView] = {}  # as the head is turned now (``set_gaze`` clears)
+        self._shapes: culling.Shapes | None = None  # every visual shape but hers (``sought_view``)
+        self._her_shapes: culling.Shapes | None = None
+        self._alone: int | None = None  # a client where she sits alone (``render_her``)
+        self._poses = 0  # counts changes to Nico's and the toys' poses (``render_her``'s cache)
+        self._others: tuple[int, dict[int, tuple[np.ndarray, np.ndarray]]] = (0, {})  # (poses, {id(view_gl):
+        # (view_gl, the other shapes' boxes)})
 
     def __enter__(self) -> Scene:
         self._p, self._client = connect(self.gui)
@@ -92,21 +102,25 @@ class Scene:
             info = p.getJointInfo(self.robot, index, physicsClientId=self._client)
             self._joints[info[1].decode()] = index
             self._links[info[12].decode()] = index
-        self.table = self._add_table()
-        self.toys = {name: self._add_toy(toy) for name, toy in self.config.toys.items()}
+        self.table = furniture.add_table(p, self._client, self.config.table)
+        self.toys = {name: furniture.add_toy(p, self._client, self.config.table, toy)
+                     for name, toy in self.config.toys.items()}
         self.arm_specs = nico.arm_joints(self.config.arm)
         aspect = self.config.camera.width_px / self.config.camera.height_px
         cam = self.config.camera
         flat = p.computeProjectionMatrixFOV(cam.vfov_deg, aspect, cam.near_m, cam.far_m,
                                             physicsClientId=self._client)
         self._projection_gl = _gl_matrix(flat)
+        self._shapes = culling.Shapes(p, self._client, culling.shapes_of(
+            p, self._client, [self.robot, self.table, *self.toys.values()]))
         self.set_gaze(Gaze())
         return self
 
     def __exit__(self, *exc: object) -> None:
-        if self._client is not None:
-            disconnect(self._p, self._client)
-            self._client = None
+        for client in (self._alone, self._client):
+            if client is not None:
+                disconnect(self._p, client)
+        self._client = self._alone = None
 
     # --- posing ---------------------------------------------------------------------------
 
@@ -118,6 +132,7 @@ class Scene:
         specs = nico.arm_joints(side or self.config.arm)
         angles = np.asarray(joint_angles, dtype=float)
         clipped = np.clip(angles, [s.lower_rad for s in specs], [s.upper_rad for s in specs])
+        self._poses += 1
         for spec, angle in zip(specs, clipped, strict=True):
             self._p.resetJointState(self.robot, self._joints[spec.name], float(angle),
                                     physicsClientId=self._client)
@@ -126,6 +141,7 @@ class Scene:
     def set_gaze(self, gaze: Gaze) -> None:
         """Pose the 7 head/eye joints (clipped to the limits)."""
         self._eye_views = {}  # the eyes move only with these joints (the arms hang off the torso)
+        self._poses += 1
         for spec, degrees in zip(nico.HEAD_JOINTS, gaze.degrees, strict=True):
             angle = np.radians(degrees)
             angle = float(np.clip(angle, spec.lower_rad, spec.upper_rad))
@@ -133,12 +149,17 @@ class Scene:
                                     physicsClientId=self._client)
 
     def add_caregiver(self, head_centre_m: np.ndarray) -> CaregiverBody:
-        """Seat the caregiver across the table (only the joint-attention phase has one)."""
-        self.caregiver = CaregiverBody(self._p, self._client, head_centre_m)
+        """Seat the caregiver across the table (only the joint-attention phase has one); she sits
+        in a client of her own too, posed with this one's (``render_her``)."""
+        _, self._alone = connect(False)
+        self.caregiver = CaregiverBody(self._p, (self._client, self._alone), head_centre_m)
+        self._her_shapes = culling.Shapes(self._p, self._client, culling.shapes_of(
+            self._p, self._client, self.caregiver.bodies(self._client)))
         return self.caregiver
 
     def move_toy(self, name: str, position_m: np.ndarray) -> None:
         """Put a toy's centre at a robot-frame position (m)."""
+        self._poses += 1
         self._p.resetBasePositionAndOrientation(self.toys[name], robot_to_world(position_m).tolist(),
                                                 (0, 0, 0, 1), physicsClientId=self._client)
 
@@ -207,15 +228,17 @@ class Scene:
         return self._eye_views[side]
 
     def render(self, view_gl: np.ndarray, projection_gl: np.ndarray, width_px: int,
-               height_px: int) -> np.ndarray:
-        """RGB image (H, W, 3) uint8 with TinyRenderer; rows from the top."""
+               height_px: int, client: int | None = None) -> np.ndarray:
+        """RGB image (H, W, 3) uint8 with TinyRenderer (of the scene's client, or ``client``); rows
+        from the top."""
         p = self._p
         _, _, rgba, _, _ = p.getCameraImage(
             width_px, height_px,
             viewMatrix=view_gl.T.reshape(-1).tolist(),
             projectionMatrix=projection_gl.T.reshape(-1).tolist(),
             renderer=p.ER_TINY_RENDERER, shadow=0, lightDirection=LIGHT_DIRECTION_WORLD,
-            flags=p.ER_NO_SEGMENTATION_MASK, physicsClientId=self._client, **LIGHT,
+            flags=p.ER_NO_SEGMENTATION_MASK, physicsClientId=self._client if client is None else client,
+            **LIGHT,
         )
         return np.asarray(rgba, dtype=np.uint8).reshape(height_px, width_px, 4)[:, :, :3].copy()
 
@@ -236,15 +259,51 @@ class Scene:
         projection[0, 2] = (projection[0, 2] + centre_x) / scale_x
         projection[1, 1] /= scale_y
         projection[1, 2] = (projection[1, 2] + centre_y) / scale_y
-        return EyeView(full.view_gl, projection, w, h)
+        return EyeView(full.view_gl, projection, w, h, (u0, v0))
 
-    def render_view(self, view: EyeView) -> np.ndarray:
+    def render_view(self, view: EyeView, client: int | None = None) -> np.ndarray:
         """What one eye (or a window of it) sees now, through the camera sensor: RGB (H, W, 3)
         uint8."""
         margin = sensor.margin_px(self.config.camera)
         padded = _padded(view, margin)
-        rendered = self.render(padded.view_gl, padded.projection_gl, padded.width_px, padded.height_px)
+        rendered = self.render(padded.view_gl, padded.projection_gl, padded.width_px, padded.height_px, client)
         return sensor.expose(rendered, self.config.camera, self._noise())
+
+    def sought_view(self, side: str, accepts: Callable[[tuple[float, float, float]], bool]) -> EyeView | None:
+        """The window of an eye's image holding every pixel that a visual shape of a colour
+        ``accepts`` can reach, the sensor's blur included (``world/culling``); None when no such
+        shape is in view. A search of it finds what a search of the whole image finds."""
+        full, boxes = self.eye_view(side), []
+        for shapes in (self._shapes, self._her_shapes):
+            if shapes is not None:
+                chosen = np.array([accepts(rgb) for rgb in shapes.rgbs], dtype=bool)
+                if chosen.any():
+                    boxes.append(shapes.pixel_boxes(full.view_gl, full.projection_gl, full.width_px,
+                                                    full.height_px)[chosen])
+        grow = sensor.margin_px(self.config.camera) + CULL_MARGIN_PX
+        box = culling.union(np.concatenate(boxes) if boxes else np.zeros((0, 4), int), grow, full.width_px,
+                            full.height_px)
+        if box is None:
+            return None
+        return self.window_view(side, box[:2], (box[2] - box[0], box[3] - box[1]))
+
+    def render_her(self, view: EyeView) -> np.ndarray:
+        """``render_view`` of a window of an eye's image in her client alone when nothing but her
+        can reach it (fewer shapes: a cheaper render, the same pixels), else in the scene's."""
+        if self._alone is None:
+            return self.render_view(view)
+        cam, grow = self.config.camera, sensor.margin_px(self.config.camera) + CULL_MARGIN_PX
+        (u0, v0), (w, h) = view.corner_uv, (view.width_px, view.height_px)
+        window = (u0 - grow, v0 - grow, u0 + w + grow, v0 + h + grow)
+        # Tracking renders many windows between two moves of Nico or the toys: bound them once.
+        if self._others[0] != self._poses:
+            self._others = (self._poses, {})
+        cached = self._others[1].get(id(view.view_gl))
+        if cached is None or cached[0] is not view.view_gl:
+            boxes = self._shapes.pixel_boxes(view.view_gl, self._projection_gl, cam.width_px, cam.height_px)
+            cached = self._others[1][id(view.view_gl)] = (view.view_gl, boxes)
+        others = cached[1]
+        return self.render_view(view, self._client if culling.any_overlap(others, window) else self._alone)
 
     def _noise(self) -> np.random.Generator | None:
         """The generator of this frame's exposures (None when the sensor is off)."""
@@ -318,30 +377,6 @@ class Scene:
                     return True
         return False
 
-    # --- building --------------------------------------------------------------------------
-
-    def _add_table(self) -> int:
-        p, table = self._p, self.config.table
-        centre = np.array([0.0, table.top_y_m + TABLE_THICKNESS_M / 2,
-                           table.near_edge_z_m + table.depth_m / 2])
-        centre[0] = nico.INTERPUPILLARY_M / 2  # centred on Nico's midline
-        half = [table.depth_m / 2, table.width_m / 2, TABLE_THICKNESS_M / 2]  # world x, y, z
-        shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self._client)
-        visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=(*table.rgb, 1.0),
-                                     physicsClientId=self._client)
-        return p.createMultiBody(0, shape, visual, robot_to_world(centre).tolist(),
-                                 physicsClientId=self._client)
-
-    def _add_toy(self, toy) -> int:
-        p = self._p
-        centre = np.array([toy.x_m, self.config.table.top_y_m - toy.radius_m, toy.z_m])
-        visual = p.createVisualShape(p.GEOM_SPHERE, radius=toy.radius_m,
-                                     rgbaColor=(*toy.rgb, 1.0), physicsClientId=self._client)
-        shape = p.createCollisionShape(p.GEOM_SPHERE, radius=toy.radius_m,
-                                       physicsClientId=self._client)
-        return p.createMultiBody(0, shape, visual, robot_to_world(centre).tolist(),
-                                 physicsClientId=self._client)
-
 
 def _padded(view: EyeView, margin_px: int) -> EyeView:
     """The same view with ``margin_px`` more pixels on every side, each pixel where it was (the
@@ -352,7 +387,8 @@ def _padded(view: EyeView, margin_px: int) -> EyeView:
     projection = view.projection_gl.copy()
     projection[0] *= view.width_px / width
     projection[1] *= view.height_px / height
-    return EyeView(view.view_gl, projection, width, height)
+    corner = (view.corner_uv[0] - margin_px, view.corner_uv[1] - margin_px)
+    return EyeView(view.view_gl, projection, width, height, corner)
 
 
 def _gl_matrix(flat: list[float]) -> np.ndarray:
