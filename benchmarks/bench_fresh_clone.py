@@ -6,9 +6,11 @@ Clones the committed HEAD into a new folder (``--keep DIR``, else a temporary on
 ``make <target>`` there for each target in turn (the first one creates the virtual
 environment, so its time includes the install) and writes
 ``benchmarks/results/fresh_clone.yaml``: the machine, and each target's wall time, exit code and
-commit (targets timed by an earlier run stay). ``make measurements`` puts those times in
-docs/measurements.md and the README's table of targets. With ``--keep`` the clone's ``runs/``
-stay, to make the measurements from.
+commit (targets timed by an earlier run stay), with the reference workload's time
+(``benchmarks/reference_workload.py``) measured just before and just after it, and the target's
+wall time as a multiple of their mean: a figure that carries from one machine to another.
+``make measurements`` puts those times in docs/measurements.md and the README's table of
+targets. With ``--keep`` the clone's ``runs/`` stay, to make the measurements from.
 """
 
 from __future__ import annotations
@@ -27,6 +29,13 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULT = ROOT / "benchmarks" / "results" / "fresh_clone.yaml"
+REFERENCE = ROOT / "benchmarks" / "reference_workload.py"
+
+
+def reference_s() -> float:
+    """The reference workload's seconds on this machine now (``benchmarks/reference_workload.py``)."""
+    done = subprocess.run([sys.executable, str(REFERENCE)], capture_output=True, text=True, check=True)
+    return float(done.stdout.split()[-1])
 
 
 def machine() -> dict:
@@ -96,13 +105,17 @@ def main(argv: list[str]) -> int:
         env = {key: value for key, value in os.environ.items() if key not in ("VIRTUAL_ENV", "MAKEFLAGS")}
         times = {}
         for target in targets:
+            before_s = reference_s()
             began = time.perf_counter()
             code = subprocess.run(["make", target], cwd=clone, env=env).returncode
             wall_s = time.perf_counter() - began
+            reference = (before_s + reference_s()) / 2
             # The largest process make has run so far (ru_maxrss of the waited-for descendants, kB).
             peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
             times[target] = {
                 "wall_s": round(wall_s, 1),
+                "reference_s": round(reference, 2),
+                "in_references": round(wall_s / reference, 1),
                 "exit_code": code,
                 "installs": not times,
                 "largest_process_mb": round(peak_mb),
@@ -111,7 +124,8 @@ def main(argv: list[str]) -> int:
                 "dirty": dirty,
                 "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
             }
-            print(f"make {target}: exit {code}, {wall_s / 60:.1f} min", flush=True)
+            print(f"make {target}: exit {code}, {wall_s / 60:.1f} min, {wall_s / reference:.0f} x the "
+                  f"reference workload ({reference:.2f} s)", flush=True)
     # Targets measured before (another run of this script) stay, each with its own commit.
     try:
         previous = (yaml.safe_load(RESULT.read_text()) or {}).get("targets") or {}

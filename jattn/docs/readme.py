@@ -142,7 +142,9 @@ def _time(s: Sources, timing: tuple[str, str] | None) -> str:
         entry = ((s.clone or {}).get("targets") or {}).get(name)
         if not entry or entry.get("exit_code") != 0:
             return "not measured"
-        return minutes(entry["wall_s"]) + (", install included" if entry.get("installs") else "")
+        ratio = entry.get("in_references")  # the target in units of benchmarks/reference_workload.py
+        return (minutes(entry["wall_s"]) + (", install included" if entry.get("installs") else "")
+                + (f"; {ratio:.0f}x the reference workload" if ratio is not None else ""))
     if kind == "stage":  # the stage's own compute, within `make all`
         wall_s = (s.headers.get(name) or {}).get("compute_wall_s")
         return "not measured" if wall_s is None else f"{minutes(wall_s)} (its stage)"

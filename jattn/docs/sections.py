@@ -75,7 +75,10 @@ def _time_section(s: Sources) -> str:
     lines += [
         "",
         "The README's targets, on a fresh clone (`benchmarks/bench_fresh_clone.py`; the first "
-        "target includes creating the virtual environment and installing):",
+        "target includes creating the virtual environment and installing). Beside each, its time as a "
+        "multiple of the reference workload's (`benchmarks/reference_workload.py`, measured just before "
+        "and after the target, in the same session): machines of one kind differ by up to 2x, the "
+        "multiple much less.",
         "",
         targets_block(s),
     ]
