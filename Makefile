@@ -11,17 +11,17 @@ endif
 # its progress bar, which needs a terminal, is not drawn. A -j given on the command line wins
 # (make 4.3 lets it override this; 4.4 shows it in MAKEFLAGS, which this checks); `make -j1` runs
 # one rule at a time. Goals that are one recipe (test, lint, benches, sweeps, active, video...)
-# keep their live output: nothing beside them could run anyway. The stages that run seeds or
-# candidates in processes of their own (compare-learners, tune-learners, active: --jobs, joblib)
-# keep their own count: make's job slots and joblib's workers do not share a budget, so
-# compare-learners' two workers beside the chain load two cores with three processes for a
-# while -- no core idles, and the chain, the critical path, is not held back for long.
+# keep their live output: nothing beside them could run anyway. A stage splits its own work over
+# processes too (--jobs, joblib); the rules make runs side by side share the cores through core
+# leases (jattn/core/cores.py: a file lock per core in $(RUNS)/.cores), so that two stages of two
+# workers each compute two at a time, never four.
 NPROC := $(or $(shell nproc 2>/dev/null),2)
 SERIAL_GOALS := test lint bench bench-seeds bench-sweep seeds sensitivity tune-learners active video \
   registry venv clean measurements docs-check
 ifeq ($(filter -j% --jobs%,$(MAKEFLAGS)),)
 ifneq ($(filter-out $(SERIAL_GOALS),$(or $(MAKECMDGOALS),all)),)
 MAKEFLAGS += --jobs=$(NPROC) --output-sync=target
+SIDE_BY_SIDE := yes
 endif
 endif
 CONFIG ?= configs/default.yaml
@@ -45,6 +45,9 @@ JATTN := $(BIN)/jattn
 RUNS := $(or $(JATTN_RUNS),runs)
 export JATTN_RUNS := $(abspath $(RUNS))
 RUNDIR := $(RUNS)/$(RUN)
+ifdef SIDE_BY_SIDE
+export JATTN_CORE_LEASES := $(JATTN_RUNS)/.cores
+endif
 COMMON := --config $(CONFIG) --run $(RUN)
 # Code enters per rule: each rule of stages.mk depends on the jattn/**/*.py files its command can
 # run (found from their imports by jattn/make/sources.py: the CLI, the stage's module and what it

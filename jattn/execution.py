@@ -5,12 +5,14 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Any
 
 from jattn.artifacts.run_folder import writing
 from jattn.artifacts.store import Artifact, write_artifact
 from jattn.config import Config
+from jattn.core.cores import lease
 from jattn.core.progress import Progress, no_progress
 from jattn.registry import Stage, resolve
 
@@ -41,11 +43,16 @@ def _compute(module: Any, config: Config, keywords: dict[str, Any], progress: Pr
     stages run in parallel by processes (``--jobs``, and make's two at once); a second BLAS
     thread per process on two cores only contends with them (measured beside another process,
     a 400x300 least squares: SVD 15 ms with one thread, 19 ms with two; QR 8 ms vs 50 ms),
-    and results do not depend on how many threads a machine would give."""
+    and results do not depend on how many threads a machine would give.
+
+    A stage in one process computes under a core lease (``core/cores``: make's stages side by
+    side share the cores); one with workers leases per task in them instead, and its own
+    process, which mostly waits for them, holds none."""
     from joblib import parallel_config
     from threadpoolctl import threadpool_limits
 
-    with threadpool_limits(limits=1), parallel_config(backend="loky", inner_max_num_threads=1):
+    own = lease() if keywords.get("jobs", 1) == 1 else nullcontext()
+    with threadpool_limits(limits=1), parallel_config(backend="loky", inner_max_num_threads=1), own:
         return module.run(config, **keywords, progress=progress)
 
 

@@ -20,6 +20,7 @@ import numpy as np
 from joblib import Parallel, delayed
 
 from jattn.config import Config, SubjectConfig
+from jattn.core.cores import Leased
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
 from jattn.core.shares import even_shares
@@ -88,7 +89,8 @@ def visit(config: Config, reach_model_arrays: dict[str, np.ndarray], only: list[
     table = survey(config, reach_model_arrays, gui)
     session = Session(people, table, np.array(table.perceived_m))
     visits = Parallel(n_jobs=1 if gui else jobs, return_as="generator")(
-        delayed(_visit_one)(config, reach_model_arrays, table, index, subject, mixed_each[index], point, gui)
+        delayed(Leased(_visit_one))(config, reach_model_arrays, table, index, subject, mixed_each[index], point,
+                                    gui)
         for index, subject in enumerate(people.values()))
     for name, one in zip(people, visits, strict=True):
         session.episodes += one.episodes

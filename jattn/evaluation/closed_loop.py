@@ -21,6 +21,7 @@ from joblib import Parallel, delayed
 
 from jattn.artifacts.rbfn import MIXED
 from jattn.config import Config
+from jattn.core.cores import Leased
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
 from jattn.core.streams import closed_loop_trials
@@ -59,8 +60,8 @@ def run(config: Config, arrays: dict[str, np.ndarray], networks: dict[str, RBFNe
     names = [str(name) for name in arrays["subject_names"]]
     trials: list[Trial] = []
     runs = Parallel(n_jobs=jobs, return_as="generator")(
-        delayed(_subject_trials)(config, arrays, (networks[name], networks[MIXED]), reach_model_arrays, k,
-                                 trials_per_subject)
+        delayed(Leased(_subject_trials))(config, arrays, (networks[name], networks[MIXED]), reach_model_arrays,
+                                         k, trials_per_subject)
         for k, name in enumerate(names))
     for done in runs:
         trials += done

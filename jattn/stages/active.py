@@ -34,6 +34,7 @@ from joblib import Parallel, delayed
 
 from jattn.artifacts.store import Artifact
 from jattn.config import Config
+from jattn.core.cores import Leased
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
 from jattn.core.streams import ActiveStreams
@@ -60,7 +61,7 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
     results = []  # joblib runs one job in this process
     jobs = jobs or min(2, os.cpu_count() or 1)  # the same artifact whatever the number
     for result in Parallel(n_jobs=min(jobs, len(settings.seeds)), return_as="generator")(
-            delayed(one_seed)(config, seed, reach_model.arrays) for seed in settings.seeds):
+            delayed(Leased(one_seed))(config, seed, reach_model.arrays) for seed in settings.seeds):
         results.append(result)
         progress(len(results), len(settings.seeds))
     arrays: dict[str, np.ndarray] = {"seeds": np.array(settings.seeds),

@@ -41,6 +41,7 @@ from joblib import Parallel, delayed
 
 from jattn.artifacts.store import Artifact
 from jattn.config import Config
+from jattn.core.cores import Leased
 from jattn.core.progress import Progress, no_progress
 from jattn.evaluation.intervals import crossings, factor_summary, level_summary, t_interval
 from jattn.race import course as courses
@@ -92,7 +93,7 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
     began = time.perf_counter()
     results = []  # joblib runs one job in this process
     for result in Parallel(n_jobs=jobs, return_as="generator")(
-            delayed(one_seed)(config, seed, reach_model.arrays) for seed in settings.seeds):
+            delayed(Leased(one_seed))(config, seed, reach_model.arrays) for seed in settings.seeds):
         results.append(result)
         progress(len(results), len(settings.seeds))
     arrays: dict[str, np.ndarray] = {"seeds": np.array(settings.seeds)}

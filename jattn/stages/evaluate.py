@@ -25,6 +25,7 @@ from jattn.artifacts.headpose import Samples, extraction_frame, mixed_training_r
 from jattn.artifacts.rbfn import MIXED
 from jattn.artifacts.store import Artifact
 from jattn.config import Config
+from jattn.core.cores import Leased
 from jattn.core.errors import InputError
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
@@ -132,7 +133,7 @@ def _protocols(config: Config, samples: Samples, jobs: int, progress) -> dict[st
     repeats = config.evaluate.repeats
     scores: dict[str, list[np.ndarray]] = {}
     runs = Parallel(n_jobs=jobs, return_as="generator")(
-        delayed(_repeat)(config, samples, r) for r in range(repeats))
+        delayed(Leased(_repeat))(config, samples, r) for r in range(repeats))
     for r, one in enumerate(runs):
         for name, values in one.items():
             scores.setdefault(name, []).append(values)

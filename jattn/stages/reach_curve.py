@@ -20,6 +20,7 @@ import numpy as np
 from joblib import Parallel, delayed
 
 from jattn.config import Config
+from jattn.core.cores import Leased
 from jattn.core.progress import Progress, no_progress
 from jattn.core.seeding import generator
 from jattn.core.streams import reach_curve_seed
@@ -49,7 +50,7 @@ def run(config: Config, jobs: int | None = None,
         _, targets = random_poses(scene, settings.reach_targets, lower, upper, rng)
     jobs = min(jobs or min(2, os.cpu_count() or 1), settings.seeds)
     rows = Parallel(n_jobs=jobs, return_as="generator")(
-        delayed(_seed_row)(config, budgets, seed_index, (fresh, fresh_truth), targets)
+        delayed(Leased(_seed_row))(config, budgets, seed_index, (fresh, fresh_truth), targets)
         for seed_index in range(settings.seeds))
     results = {key: np.zeros((settings.seeds, len(budgets))) for key in ERRORS}
     for seed_index, row in enumerate(rows):

@@ -36,6 +36,7 @@ from scipy.stats import qmc
 
 from jattn.artifacts.store import Artifact
 from jattn.config import Config
+from jattn.core.cores import Leased
 from jattn.core.errors import InputError
 from jattn.core.progress import Progress, no_progress
 from jattn.race import course as courses
@@ -126,7 +127,8 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
     results = []  # joblib runs one job in this process
     jobs = jobs or min(2, os.cpu_count() or 1)  # the same artifact whatever the number
     for result in Parallel(n_jobs=jobs, return_as="generator")(
-            delayed(curve)(name, config, built[seed], drawn[name][index]) for name, index, seed in tasks):
+            delayed(Leased(curve))(name, config, built[seed], drawn[name][index])
+            for name, index, seed in tasks):
         results.append(result)
         tick()
     found = dict(zip(tasks, results, strict=True))

@@ -27,6 +27,7 @@ from typing import Any
 
 from jattn.artifacts.store import atomic_write_bytes, commit_files, link_artifact, link_file
 from jattn.config import Config
+from jattn.core.cores import Leased
 from jattn.core.errors import InputError
 from jattn.core.paths import runs
 from jattn.core.progress import Progress, no_progress
@@ -78,7 +79,7 @@ def run_sweep(sweep: Sweep, jobs: int, progress: Progress = no_progress,
             from joblib import Parallel, delayed
 
             workers = Parallel(n_jobs=min(jobs, len(tasks)))
-            results = workers(delayed(_run_one)(command, *task) for task in tasks)
+            results = workers(delayed(Leased(_run_one))(command, *task) for task in tasks)
         else:
             results = [_run_one(command, *task) for task in tasks]
         for (key, point), error in zip(todo, results, strict=True):
