@@ -87,16 +87,14 @@ class Shapes:
         for body, links in self._links.items():
             states = p.getLinkStates(body, links, computeForwardKinematics=True, physicsClientId=client)
             frames.update({(body, link): state[:2] for link, state in zip(links, states, strict=True)})
-        positions, rotations = [], []
         for shape in self.shapes:
-            key = (shape.body, shape.link)
-            if key not in frames:  # a base: its inertial frame is its base frame
-                frames[key] = p.getBasePositionAndOrientation(shape.body, physicsClientId=client)
-            position, orientation = frames[key]
-            positions.append(position)
-            rotations.append(p.getMatrixFromQuaternion(orientation))
-        rotation = np.asarray(rotations, dtype=float).reshape(-1, 3, 3)
-        return np.asarray(positions, dtype=float)[:, None] + np.einsum("skj,sij->ski", self._local, rotation)
+            if (shape.body, shape.link) not in frames:  # a base: its inertial frame is its base frame
+                frames[shape.body, shape.link] = p.getBasePositionAndOrientation(shape.body,
+                                                                                 physicsClientId=client)
+        poses = [frames[shape.body, shape.link] for shape in self.shapes]
+        positions = np.array([position for position, _ in poses], dtype=float)
+        rotation = _rotations(np.array([orientation for _, orientation in poses], dtype=float))
+        return positions[:, None] + np.einsum("skj,sij->ski", self._local, rotation)
 
     def pixel_boxes(self, view_gl: np.ndarray, projection_gl: np.ndarray, width_px: int,
                     height_px: int) -> np.ndarray:
@@ -126,6 +124,66 @@ class Shapes:
         boxes[:, 2] = np.clip(np.ceil(np.where(np.isfinite(boxes[:, 2]), boxes[:, 2], 0)), None, width_px)
         boxes[:, 3] = np.clip(np.ceil(np.where(np.isfinite(boxes[:, 3]), boxes[:, 3], 0)), None, height_px)
         return boxes.astype(int)
+
+
+class Culler:
+    """A scene's visual shapes in groups -- ``"arms"`` (Nico's), ``"still"`` (the rest of Nico, the
+    table, the toys), ``"hers"`` -- and the pixels of an eye's whole image (``width_px`` x
+    ``height_px``, the eye's ``projection_gl``) they can reach, grown by ``grow_px``.
+
+    ``moved(group)`` says a group's poses changed (a head turn moves "still": the eye views are
+    new). The boxes of "still" and "arms" are kept per eye view until then: tracking renders many
+    windows between two moves."""
+
+    def __init__(self, p, client: int, projection_gl: np.ndarray, width_px: int, height_px: int,
+                 grow_px: int):
+        self._p, self._client, self._projection_gl = p, client, projection_gl
+        self._size, self.grow_px = (width_px, height_px), grow_px
+        self.groups: dict[str, Shapes] = {}
+        self._moves = {"arms": 0, "still": 0}
+        self._kept: dict[tuple[str, int], tuple[int, np.ndarray, np.ndarray]] = {}
+
+    def add(self, group: str, shapes: list[Shape]) -> None:
+        self.groups[group] = Shapes(self._p, self._client, shapes)
+
+    def moved(self, group: str) -> None:
+        self._moves[group] += 1
+
+    def sought_box(self, view_gl: np.ndarray, accepts) -> tuple[int, int, int, int] | None:
+        """The window holding every pixel a shape of a colour ``accepts`` can reach; None if none."""
+        boxes = [np.zeros((0, 4), int)]
+        for shapes in self.groups.values():
+            chosen = np.array([accepts(rgb) for rgb in shapes.rgbs], dtype=bool)
+            if chosen.any():
+                boxes.append(shapes.pixel_boxes(view_gl, self._projection_gl, *self._size)[chosen])
+        return union(np.concatenate(boxes), self.grow_px, *self._size)
+
+    def reached_by_others(self, view_gl: np.ndarray, window: tuple[int, int, int, int]) -> bool:
+        """Whether a shape not hers can reach ``window`` (u0, v0, u1, v1 in the whole image)."""
+        grown = (window[0] - self.grow_px, window[1] - self.grow_px, window[2] + self.grow_px,
+                 window[3] + self.grow_px)
+        return any(any_overlap(self._kept_boxes(group, view_gl), grown) for group in ("still", "arms")
+                   if group in self.groups)
+
+    def _kept_boxes(self, group: str, view_gl: np.ndarray) -> np.ndarray:
+        moves = self._moves[group] + (self._moves["still"] if group == "arms" else 0)
+        kept = self._kept.get((group, id(view_gl)))
+        if kept is None or kept[0] != moves or kept[1] is not view_gl:
+            if len(self._kept) > 64:  # eye views of gazes gone by
+                self._kept = {}
+            boxes = self.groups[group].pixel_boxes(view_gl, self._projection_gl, *self._size)
+            kept = self._kept[group, id(view_gl)] = (moves, view_gl, boxes)
+        return kept[2]
+
+
+def _rotations(quaternions: np.ndarray) -> np.ndarray:
+    """Rotation matrices (S, 3, 3) of unit quaternions (S, 4) in PyBullet's (x, y, z, w) order."""
+    x, y, z, w = quaternions.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], axis=-1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], axis=-1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], axis=-1),
+    ], axis=1)
 
 
 def union(boxes: np.ndarray, grow_px: int, width_px: int, height_px: int) -> tuple[int, int, int, int] | None:

@@ -79,12 +79,8 @@ class Scene:
         self.frames = 0  # simulated time, in 10 Hz frames
         self._exposures: tuple[int, np.random.Generator] | None = None  # (frame, its noise)
         self._eye_views: dict[str, EyeView] = {}  # as the head is turned now (``set_gaze`` clears)
-        self._shapes: culling.Shapes | None = None  # every visual shape but hers (``sought_view``)
-        self._her_shapes: culling.Shapes | None = None
+        self._culler: culling.Culler | None = None  # the visual shapes (``sought_view``, ``render_her``)
         self._alone: int | None = None  # a client where she sits alone (``render_her``)
-        self._poses = 0  # counts changes to Nico's and the toys' poses (``render_her``'s cache)
-        self._others: tuple[int, dict[int, tuple[np.ndarray, np.ndarray]]] = (0, {})  # (poses, {id(view_gl):
-        # (view_gl, the other shapes' boxes)})
 
     def __enter__(self) -> Scene:
         self._p, self._client = connect(self.gui)
@@ -111,8 +107,14 @@ class Scene:
         flat = p.computeProjectionMatrixFOV(cam.vfov_deg, aspect, cam.near_m, cam.far_m,
                                             physicsClientId=self._client)
         self._projection_gl = _gl_matrix(flat)
-        self._shapes = culling.Shapes(p, self._client, culling.shapes_of(
-            p, self._client, [self.robot, self.table, *self.toys.values()]))
+        arm_links = {index for name, index in self._links.items() if name.split("_", 1)[0] in ("left", "right")
+                     and not name.endswith("_eye")}
+        nico_shapes = culling.shapes_of(p, self._client, [self.robot])
+        self._culler = culling.Culler(p, self._client, self._projection_gl, cam.width_px, cam.height_px,
+                                      sensor.margin_px(cam) + CULL_MARGIN_PX)
+        self._culler.add("arms", [shape for shape in nico_shapes if shape.link in arm_links])
+        self._culler.add("still", [*(shape for shape in nico_shapes if shape.link not in arm_links),
+                                   *culling.shapes_of(p, self._client, [self.table, *self.toys.values()])])
         self.set_gaze(Gaze())
         return self
 
@@ -132,7 +134,7 @@ class Scene:
         specs = nico.arm_joints(side or self.config.arm)
         angles = np.asarray(joint_angles, dtype=float)
         clipped = np.clip(angles, [s.lower_rad for s in specs], [s.upper_rad for s in specs])
-        self._poses += 1
+        self._culler.moved("arms")
         for spec, angle in zip(specs, clipped, strict=True):
             self._p.resetJointState(self.robot, self._joints[spec.name], float(angle),
                                     physicsClientId=self._client)
@@ -141,7 +143,8 @@ class Scene:
     def set_gaze(self, gaze: Gaze) -> None:
         """Pose the 7 head/eye joints (clipped to the limits)."""
         self._eye_views = {}  # the eyes move only with these joints (the arms hang off the torso)
-        self._poses += 1
+        if self._culler is not None:
+            self._culler.moved("still")
         for spec, degrees in zip(nico.HEAD_JOINTS, gaze.degrees, strict=True):
             angle = np.radians(degrees)
             angle = float(np.clip(angle, spec.lower_rad, spec.upper_rad))
@@ -153,13 +156,12 @@ class Scene:
         in a client of her own too, posed with this one's (``render_her``)."""
         _, self._alone = connect(False)
         self.caregiver = CaregiverBody(self._p, (self._client, self._alone), head_centre_m)
-        self._her_shapes = culling.Shapes(self._p, self._client, culling.shapes_of(
-            self._p, self._client, self.caregiver.bodies(self._client)))
+        self._culler.add("hers", culling.shapes_of(self._p, self._client, self.caregiver.bodies(self._client)))
         return self.caregiver
 
     def move_toy(self, name: str, position_m: np.ndarray) -> None:
         """Put a toy's centre at a robot-frame position (m)."""
-        self._poses += 1
+        self._culler.moved("still")
         self._p.resetBasePositionAndOrientation(self.toys[name], robot_to_world(position_m).tolist(),
                                                 (0, 0, 0, 1), physicsClientId=self._client)
 
@@ -273,16 +275,8 @@ class Scene:
         """The window of an eye's image holding every pixel that a visual shape of a colour
         ``accepts`` can reach, the sensor's blur included (``world/culling``); None when no such
         shape is in view. A search of it finds what a search of the whole image finds."""
-        full, boxes = self.eye_view(side), []
-        for shapes in (self._shapes, self._her_shapes):
-            if shapes is not None:
-                chosen = np.array([accepts(rgb) for rgb in shapes.rgbs], dtype=bool)
-                if chosen.any():
-                    boxes.append(shapes.pixel_boxes(full.view_gl, full.projection_gl, full.width_px,
-                                                    full.height_px)[chosen])
-        grow = sensor.margin_px(self.config.camera) + CULL_MARGIN_PX
-        box = culling.union(np.concatenate(boxes) if boxes else np.zeros((0, 4), int), grow, full.width_px,
-                            full.height_px)
+        full = self.eye_view(side)
+        box = self._culler.sought_box(full.view_gl, accepts)
         if box is None:
             return None
         return self.window_view(side, box[:2], (box[2] - box[0], box[3] - box[1]))
@@ -292,18 +286,9 @@ class Scene:
         can reach it (fewer shapes: a cheaper render, the same pixels), else in the scene's."""
         if self._alone is None:
             return self.render_view(view)
-        cam, grow = self.config.camera, sensor.margin_px(self.config.camera) + CULL_MARGIN_PX
         (u0, v0), (w, h) = view.corner_uv, (view.width_px, view.height_px)
-        window = (u0 - grow, v0 - grow, u0 + w + grow, v0 + h + grow)
-        # Tracking renders many windows between two moves of Nico or the toys: bound them once.
-        if self._others[0] != self._poses:
-            self._others = (self._poses, {})
-        cached = self._others[1].get(id(view.view_gl))
-        if cached is None or cached[0] is not view.view_gl:
-            boxes = self._shapes.pixel_boxes(view.view_gl, self._projection_gl, cam.width_px, cam.height_px)
-            cached = self._others[1][id(view.view_gl)] = (view.view_gl, boxes)
-        others = cached[1]
-        return self.render_view(view, self._client if culling.any_overlap(others, window) else self._alone)
+        reached = self._culler.reached_by_others(view.view_gl, (u0, v0, u0 + w, v0 + h))
+        return self.render_view(view, self._client if reached else self._alone)
 
     def _noise(self) -> np.random.Generator | None:
         """The generator of this frame's exposures (None when the sensor is off)."""
