@@ -15,7 +15,7 @@ import numpy as np
 
 from jattn.artifacts.headpose import Samples
 from jattn.config import RbfnConfig
-from jattn.learning.rbfn import RBFNetworkRegressor, fit_goal_path, restore
+from jattn.learning.rbfn import RBFNetworkRegressor, fit_goal_path, restore, squared_distances
 
 
 def nearest_toy(positions_m: np.ndarray, toys_m: np.ndarray) -> np.ndarray:
@@ -46,12 +46,16 @@ def select_spread_goal(head_pose: np.ndarray, target_m: np.ndarray, toys_m: np.n
     labels = nearest_toy(target_m, toys_m)
     hits = np.zeros((len(spreads), len(goals)), dtype=int)  # counts, so that ties are exact
     squared = np.zeros(hits.shape)
+    # The samples' distances to each other, once: no fold, spread or goal changes them, and each
+    # entry is what the networks would compute for it themselves.
+    apart_sq = squared_distances(head_pose, head_pose)
     for k, test in enumerate(parts):
         train = np.concatenate([part for m, part in enumerate(parts) if m != k])
+        train_apart_sq, test_apart_sq = apart_sq[np.ix_(train, train)], apart_sq[np.ix_(test, train)]
         for i, spread in enumerate(spreads):
             for j, net in enumerate(fit_goal_path(head_pose[train], target_m[train], spread, goals,
-                                                      max_units)):
-                predicted = net.predict(head_pose[test])
+                                                  max_units, train_apart_sq)):
+                predicted = net.predict_at(test_apart_sq[:, net.unit_rows_])
                 hits[i, j] += int(np.sum(nearest_toy(predicted, toys_m) == labels[test]))
                 squared[i, j] += float(np.sum((predicted - target_m[test]) ** 2))
     accuracy, mse = hits / count, squared / count

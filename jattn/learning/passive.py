@@ -87,6 +87,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from jattn.learning.passive_kernel import replay_steps
+
 _INITIAL_MEMORY = 1024  # successes the replay memory holds before it first doubles
 
 
@@ -323,13 +325,17 @@ class PassiveLearner:
 
     def _replay(self, head_poses: np.ndarray, toy_directions: np.ndarray, updates: int) -> None:
         """``updates`` steps, each on ``replay_batch`` (pose, toy) pairs drawn uniformly with
-        replacement; the draws, gathers and targets for up to a chunk of steps at once."""
-        batch, chunk = self.parameters.replay_batch, 1000
+        replacement; the draws, gathers and targets for up to a chunk of steps at once, the steps
+        compiled (``passive_kernel``: ``_step``'s arithmetic, equal to it to rounding)."""
+        p = self.parameters
+        batch, chunk = p.replay_batch, 1000
         for first in range(0, updates, chunk):
             rows = self._rng.integers(len(head_poses), size=(min(chunk, updates - first), batch))
             targets_rad = self._target_shifts_rad(toy_directions[rows])
-            for poses, shifts_rad in zip(head_poses[rows], targets_rad, strict=True):
-                self._step(poses, shifts_rad)
+            replay_steps(self.hidden_weights, self.hidden_bias, self.output_weights, self.output_bias,
+                         self._gaze_input, head_poses[rows], targets_rad, p.input_gain, p.learning_rate,
+                         p.rate_decay_updates, self.updates)
+            self.updates += len(rows)
 
     def _target_shifts_rad(self, toy_directions: np.ndarray) -> np.ndarray:
         """The shifts (..., 2) in rad from the face to toys (..., 3): the learning targets."""

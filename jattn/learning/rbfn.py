@@ -32,6 +32,8 @@ class RBFNetworkRegressor(RegressorMixin, BaseEstimator):
     Attributes
     ----------
     centers_ : ndarray of shape (n_units, n_features)
+    unit_rows_ : ndarray of shape (n_units,)
+        The training rows that are the centres.
     weights_ : ndarray of shape (n_units, n_outputs)
     intercept_ : ndarray of shape (n_outputs,)
     training_mse_ : list of float
@@ -76,27 +78,31 @@ class RBFNetworkRegressor(RegressorMixin, BaseEstimator):
         return samples if self.max_units is None else min(self.max_units, samples)
 
     def _solve(self, X: np.ndarray, targets: np.ndarray, candidates: np.ndarray, units: list[int],
-               mse: list[float]) -> RBFNetworkRegressor:
-        """Set the fitted state: the chosen centres and the output layer by least squares."""
+               mse: list[float], layer: tuple[np.ndarray, np.ndarray] | None = None) -> RBFNetworkRegressor:
+        """Set the fitted state: the chosen centres and the output layer by least squares (``layer``
+        when already solved for these units)."""
         self.centers_ = X[units].copy()
+        self.unit_rows_ = np.array(units, dtype=int)  # the training rows that are its centres
         self.training_mse_ = list(mse)
-        design = np.hstack([candidates[:, units], np.ones((len(X), 1))])
-        # QR with column pivoting (LAPACK gelsy): the minimum-norm solution as SVD's gelsd gives
-        # it to ~1e-13, 2-3x faster at the sizes cross-validation fits hundreds of (400x100: 1.6 vs
-        # 3.7 ms; 400x300: 5.0 vs 15.3 ms, one thread).
-        solution, *_ = scipy.linalg.lstsq(design, targets, lapack_driver="gelsy", check_finite=False)
-        self.weights_, self.intercept_ = solution[:-1], solution[-1]
+        self.weights_, self.intercept_ = layer or _output_layer(candidates, targets, units)
         return self
 
     def predict(self, X):
         check_is_fitted(self)
         X = validate_data(self, X, reset=False)
-        output = self._activations(X, self.centers_) @ self.weights_ + self.intercept_
+        return self.predict_at(squared_distances(X, self.centers_))
+
+    def predict_at(self, squared: np.ndarray) -> np.ndarray:
+        """``predict`` for inputs given by their squared distances (n, n_units) to ``centers_``:
+        cross-validation has them at hand for every spread and goal (no input validation)."""
+        output = self._response(squared) @ self.weights_ + self.intercept_
         return output[:, 0] if self._single_output else output
 
     def _activations(self, X: np.ndarray, centers: np.ndarray) -> np.ndarray:
+        return self._response(squared_distances(X, centers))
+
+    def _response(self, squared: np.ndarray) -> np.ndarray:
         bias = np.sqrt(np.log(2.0)) / self.spread
-        squared = ((X[:, None, :] - centers[None, :, :]) ** 2).sum(axis=2)
         return np.exp(-(bias**2) * squared)
 
     def __sklearn_tags__(self):
@@ -126,29 +132,53 @@ def _orthogonal_least_squares(candidates: np.ndarray, targets: np.ndarray, goal:
         q = remaining[:, best] / np.sqrt(norms[best])
         units.append(best)
         residual = residual - np.outer(q, q @ residual)
-        remaining = remaining - np.outer(q, q @ remaining)
+        remaining -= np.outer(q, q @ remaining)  # in place: the same values, one (n, n) array fewer
         mse.append(float(np.mean(residual**2)))
     return {"units": units, "mse": mse}
 
 
-def fit_goal_path(X, y, spread: float, goals, max_units: int | None = None
-                  ) -> list[RBFNetworkRegressor]:
+def squared_distances(X: np.ndarray, centers: np.ndarray) -> np.ndarray:
+    """(n, m) squared Euclidean distances from each row of ``X`` (n, d) to each of ``centers`` (m, d).
+    Each entry is computed on its own, so a block of a larger matrix equals the smaller matrix."""
+    return ((X[:, None, :] - centers[None, :, :]) ** 2).sum(axis=2)
+
+
+def _output_layer(candidates: np.ndarray, targets: np.ndarray, units: list[int]
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """The output weights (units, outputs) and intercept (outputs,) by least squares on the chosen units."""
+    design = np.hstack([candidates[:, units], np.ones((len(candidates), 1))])
+    # QR with column pivoting (LAPACK gelsy): the minimum-norm solution as SVD's gelsd gives
+    # it to ~1e-13, 2-3x faster at the sizes cross-validation fits hundreds of (400x100: 1.6 vs
+    # 3.7 ms; 400x300: 5.0 vs 15.3 ms, one thread).
+    solution, *_ = scipy.linalg.lstsq(design, targets, lapack_driver="gelsy", check_finite=False)
+    return solution[:-1], solution[-1]
+
+
+def fit_goal_path(X, y, spread: float, goals, max_units: int | None = None,
+                  squared: np.ndarray | None = None) -> list[RBFNetworkRegressor]:
     """One fitted network per goal, as ``RBFNetworkRegressor(spread, goal).fit(X, y)`` would give,
     from a single growth: the units are added in the same order whatever the goal, and a goal
-    only decides where growth stops, so each network is a prefix of the smallest goal's."""
+    only decides where growth stops, so each network is a prefix of the smallest goal's. Goals
+    that stop at the same unit share one output layer (the same least squares).
+
+    ``squared``: ``squared_distances(X, X)`` when already at hand (it does not depend on the
+    spread, so cross-validation computes it once for every spread). The input is validated once."""
     goals = [float(goal) for goal in goals]
     grower = RBFNetworkRegressor(spread=spread, goal=min(goals), max_units=max_units)
     X, targets = grower._validate(X, y)
-    candidates = grower._activations(X, X)
+    candidates = grower._response(squared_distances(X, X) if squared is None else squared)
     path = _orthogonal_least_squares(candidates, targets, min(goals), grower._limit(len(X)))
-    networks = []
+    networks, layers = [], {}
     for goal in goals:
         reached = [k for k, value in enumerate(path["mse"]) if value <= goal]
         count = reached[0] if reached else len(path["units"])
+        units = path["units"][:count]
+        if count not in layers:
+            layers[count] = _output_layer(candidates, targets, units)
         network = RBFNetworkRegressor(spread=spread, goal=goal, max_units=max_units)
-        network._validate(X, y)
-        networks.append(network._solve(X, targets, candidates, path["units"][:count],
-                                       path["mse"][:count + 1]))
+        # What validating the same input would set.
+        network.n_features_in_, network._single_output = grower.n_features_in_, grower._single_output
+        networks.append(network._solve(X, targets, candidates, units, path["mse"][:count + 1], layers[count]))
     return networks
 
 

@@ -28,6 +28,8 @@ from functools import cached_property
 import numpy as np
 from scipy.spatial import cKDTree
 
+from jattn.perception.nearest import GridIndex, neighbour_mean
+
 
 @dataclass(frozen=True)
 class TrackerModel:
@@ -59,13 +61,21 @@ class TrackerModel:
 
     @cached_property
     def _tree(self) -> cKDTree:
-        return cKDTree(self.directions)  # built once: observe() runs per episode or event
+        return cKDTree(self.directions)  # the reference lookup, for the queries the grid leaves to it
+
+    @cached_property
+    def _grid(self) -> GridIndex:
+        return GridIndex.build(self.directions)  # built once: observe() runs per episode or event
 
     def bias(self, truth: np.ndarray) -> np.ndarray:
         """The interpolated error (M, 3) at true directions ``truth`` (M, 3)."""
         count = min(self.neighbours, len(self.directions))
-        _, index = self._tree.query(truth, k=count)
-        return self.errors[np.asarray(index).reshape(len(truth), count)].mean(axis=1)
+        index, tied = self._grid.query(truth, count)
+        if tied.any():
+            # Near-tied neighbours (frames held at one direction): the kd-tree's choice and order,
+            # which the mean's rounding follows.
+            index[tied] = np.asarray(self._tree.query(truth[tied], k=count)[1]).reshape(-1, count)
+        return neighbour_mean(self.errors, index)
 
     def observe(self, truth: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """What the tracker reports (M, 3; unit vectors, NaN rows lost) for true directions."""

@@ -6,7 +6,7 @@ from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 from sklearn.utils.estimator_checks import parametrize_with_checks
 
-from jattn.learning.rbfn import RBFNetworkRegressor, fit_goal_path, restore
+from jattn.learning.rbfn import RBFNetworkRegressor, fit_goal_path, restore, squared_distances
 
 
 @parametrize_with_checks([RBFNetworkRegressor(spread=1.0)])
@@ -96,3 +96,28 @@ def test_a_network_the_bias_alone_satisfies_has_no_units_and_restores():
     assert fitted.centers_.shape == (0, 3)
     again = restore(0.8, 1e-3, fitted.centers_, fitted.weights_.reshape(0, 3), fitted.intercept_)
     np.testing.assert_allclose(again.predict(X), y)
+
+
+def test_the_goal_path_on_given_distances_is_the_same_to_the_bit():
+    # Cross-validation hands over the distances it computed once for every spread: the same
+    # networks, and their predictions from distances the same as from inputs.
+    rng = np.random.default_rng(7)
+    X, y = rng.normal(size=(70, 3)), rng.normal(size=(70, 3))
+    goals = (0.0, 1e-3, 1e-2, 0.3, 0.31)
+    given = fit_goal_path(X, y, 0.6, goals, squared=squared_distances(X, X))
+    for network, plain in zip(given, fit_goal_path(X, y, 0.6, goals), strict=True):
+        for name in ("centers_", "unit_rows_", "weights_", "intercept_"):
+            assert np.array_equal(getattr(network, name), getattr(plain, name)), name
+        assert network.training_mse_ == plain.training_mse_ and network.goal == plain.goal
+        fresh = rng.normal(size=(20, 3))
+        assert np.array_equal(network.predict_at(squared_distances(fresh, X[network.unit_rows_])),
+                              plain.predict(fresh))
+        assert np.array_equal(network.centers_, X[network.unit_rows_])
+
+
+def test_squared_distances_of_a_block_are_the_block_of_the_squared_distances():
+    rng = np.random.default_rng(8)
+    X = rng.normal(size=(40, 3))
+    rows, columns = rng.permutation(40)[:15], rng.permutation(40)[:25]
+    block = squared_distances(X, X)[np.ix_(rows, columns)]
+    assert np.array_equal(block, squared_distances(X[rows], X[columns]))

@@ -69,6 +69,7 @@ class PassiveRunner:
         self.learner = PassiveLearner(parameters, people.toy_directions(), people.face_direction(lane.group),
                                       lane.streams.passive_learner(layout, lane.setting, lane.group[0]))
         self.events = 0
+        self._block: tuple[int, tuple] | None = None  # the latest block's events: a checkpoint cuts into it
 
     def learn(self, until: int) -> None:
         self.feed(until)
@@ -81,7 +82,9 @@ class PassiveRunner:
         while done < until:
             block, offset = divmod(done, EVENT_BLOCK)
             stop = min(until - block * EVENT_BLOCK, EVENT_BLOCK)
-            poses, seen, seen_m = event_block(lane.course, lane.group, self.layout, lane.setting, block)
+            if self._block is None or self._block[0] != block:
+                self._block = block, event_block(lane.course, lane.group, self.layout, lane.setting, block)
+            poses, seen, seen_m = self._block[1]
             poses, seen = poses[offset:stop], None if seen is None else seen[offset:stop]
             fixated = self.learner.gaze_events(poses, seen)
             if labels is not None:
