@@ -11,9 +11,9 @@ SOURCES_cli := jattn/__init__.py jattn/artifacts/__init__.py jattn/artifacts/dig
   jattn/artifacts/kinds.py jattn/artifacts/provenance.py jattn/artifacts/run_folder.py \
   jattn/artifacts/store.py jattn/cli.py jattn/config/__init__.py jattn/config/attention.py \
   jattn/config/caregiver.py jattn/config/fields.py jattn/config/loader.py jattn/config/reaching.py \
-  jattn/config/schema.py jattn/config/world.py jattn/core/__init__.py jattn/core/errors.py \
-  jattn/core/names.py jattn/core/paths.py jattn/core/progress.py jattn/core/yaml_file.py jattn/execution.py \
-  jattn/registry.py jattn/world/__init__.py jattn/world/bullet.py
+  jattn/config/schema.py jattn/config/world.py jattn/core/__init__.py jattn/core/cores.py \
+  jattn/core/errors.py jattn/core/names.py jattn/core/paths.py jattn/core/progress.py \
+  jattn/core/yaml_file.py jattn/execution.py jattn/registry.py jattn/world/__init__.py jattn/world/bullet.py
 
 # babble: Motor babbling: random arm poses, the hand located by stereo vision.
 TARGET_babble := $(RUNDIR)/babble.npz
@@ -22,8 +22,9 @@ SOURCES_babble := $(SOURCES_cli) jattn/core/headset.py jattn/core/seeding.py jat
   jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
   jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py jattn/robot/__init__.py \
   jattn/robot/babbling.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/stages/__init__.py jattn/stages/babble.py jattn/world/caregiver.py jattn/world/frames.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py
+  jattn/stages/__init__.py jattn/stages/babble.py jattn/world/caregiver.py jattn/world/culling.py \
+  jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
+  jattn/world/scene.py jattn/world/sensor.py
 $(RUNDIR)/babble.npz: $(call section,run world babble) $(SOURCES_babble) $(INSTALLED)
 	$(JATTN) babble $(COMMON)
 
@@ -35,8 +36,9 @@ SOURCES_train_reach := $(SOURCES_cli) jattn/core/headset.py jattn/core/seeding.p
   jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
   jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py jattn/robot/__init__.py \
   jattn/robot/babbling.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/stages/__init__.py jattn/stages/train_reach.py jattn/world/caregiver.py jattn/world/frames.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py
+  jattn/stages/__init__.py jattn/stages/train_reach.py jattn/world/caregiver.py jattn/world/culling.py \
+  jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
+  jattn/world/scene.py jattn/world/sensor.py
 $(RUNDIR)/reach_model.npz: $(RUNDIR)/babble.npz $(call section,run world babble forward_model) $(SOURCES_train_reach)
 	$(JATTN) train-reach $(COMMON)
 
@@ -50,8 +52,9 @@ SOURCES_point := $(SOURCES_cli) jattn/artifacts/pointing.py jattn/core/geometry.
   jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
   jattn/perception/locate.py jattn/perception/stereo.py jattn/robot/__init__.py jattn/robot/face.py \
   jattn/robot/gaze.py jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/point.py \
-  jattn/world/caregiver.py jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
-  jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py \
+  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
+  jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/pointing.npz: $(RUNDIR)/reach_model.npz $(call section,run world point) $(SOURCES_point)
 	$(JATTN) point $(COMMON)
 
@@ -59,8 +62,9 @@ $(RUNDIR)/pointing.npz: $(RUNDIR)/reach_model.npz $(call section,run world point
 FIGURES_point := $(RUNDIR)/figures/fig2.png
 SOURCES_draw_point := $(SOURCES_cli) jattn/artifacts/pointing.py jattn/core/headset.py jattn/core/seeding.py \
   jattn/core/streams.py jattn/core/timing.py jattn/figures/__init__.py jattn/figures/fig2.py \
-  jattn/figures/images.py jattn/world/caregiver.py jattn/world/frames.py jattn/world/nico/__init__.py \
-  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py
+  jattn/figures/images.py jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py \
+  jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
+  jattn/world/sensor.py
 $(RUNDIR)/figures/fig2.png: $(RUNDIR)/pointing.npz $(call section,render) $(SOURCES_draw_point)
 	$(JATTN) draw point $(COMMON)
 
@@ -73,8 +77,9 @@ SOURCES_reach_curve := $(SOURCES_cli) jattn/core/headset.py jattn/core/seeding.p
   jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
   jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py jattn/robot/__init__.py \
   jattn/robot/babbling.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/stages/__init__.py jattn/stages/reach_curve.py jattn/world/caregiver.py jattn/world/frames.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py
+  jattn/stages/__init__.py jattn/stages/reach_curve.py jattn/world/caregiver.py jattn/world/culling.py \
+  jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
+  jattn/world/scene.py jattn/world/sensor.py
 $(RUNDIR)/reach_curve.npz: $(call section,run world babble forward_model point curve) $(SOURCES_reach_curve) $(INSTALLED)
 	$(JATTN) reach-curve $(COMMON)
 
@@ -96,11 +101,12 @@ SOURCES_collect_headpose := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/cor
   jattn/learning/forward_model.py jattn/learning/rbfn.py jattn/learning/reaching.py \
   jattn/learning/social_delay.py jattn/learning/toy_choice.py jattn/perception/__init__.py \
   jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/stages/__init__.py jattn/stages/collect_headpose.py jattn/world/caregiver.py jattn/world/frames.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
-  jattn/world/subjects.py jattn/world/sway.py
+  jattn/perception/locate.py jattn/perception/nearest.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
+  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/collect_headpose.py jattn/world/caregiver.py \
+  jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py \
+  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
+  jattn/world/sway.py
 $(RUNDIR)/headpose.npz: $(RUNDIR)/pointing.npz $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect) $(SOURCES_collect_headpose)
 	$(JATTN) collect-headpose $(COMMON)
 
@@ -140,11 +146,12 @@ SOURCES_evaluate := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/artifacts/r
   jattn/learning/__init__.py jattn/learning/attention.py jattn/learning/forward_model.py \
   jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/social_delay.py \
   jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
-  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
-  jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
-  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/evaluate.py jattn/world/caregiver.py \
-  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/nearest.py \
+  jattn/perception/stereo.py jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py \
+  jattn/robot/gaze.py jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/evaluate.py \
+  jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py \
+  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
+  jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/evaluation.npz: $(RUNDIR)/headpose.npz $(RUNDIR)/rbfn.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointing.npz $(RUNDIR)/babble.npz $(call section,run world point caregiver collect rbfn evaluate) $(SOURCES_evaluate)
 	$(JATTN) evaluate $(COMMON)
 
@@ -160,16 +167,16 @@ SOURCES_draw_evaluate := $(SOURCES_cli) data/earlier_world.yaml data/noiseless_w
   jattn/figures/plots.py jattn/figures/report.py jattn/figures/social_delay.py jattn/figures/sweep_report.py \
   jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
   jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
-  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
-  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
-  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/race/__init__.py jattn/race/course.py jattn/race/learner.py jattn/race/learners/__init__.py \
-  jattn/race/learners/active.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
-  jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
-  jattn/robot/robot.py jattn/world/caregiver.py jattn/world/frames.py jattn/world/nico/__init__.py \
-  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
-  jattn/world/sway.py
+  jattn/learning/passive_kernel.py jattn/learning/rbfn.py jattn/learning/reaching.py \
+  jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
+  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/perception/locate.py jattn/perception/nearest.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/course.py jattn/race/learner.py \
+  jattn/race/learners/__init__.py jattn/race/learners/active.py jattn/race/learners/passive.py \
+  jattn/race/learners/reinforcement.py jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py \
+  jattn/robot/gaze.py jattn/robot/robot.py jattn/world/caregiver.py jattn/world/culling.py \
+  jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
+  jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/figures/fig7.png $(RUNDIR)/report.md &: $(RUNDIR)/evaluation.npz $(RUNDIR)/learners.npz $(SOURCES_draw_evaluate)
 	$(JATTN) draw evaluate $(COMMON)
 
@@ -181,17 +188,19 @@ SOURCES_tune_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/g
   jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
   jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py jattn/learning/__init__.py \
   jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
-  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
-  jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
-  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/race/__init__.py jattn/race/course.py jattn/race/engine.py jattn/race/experience.py \
-  jattn/race/learner.py jattn/race/learners/__init__.py jattn/race/learners/active.py \
-  jattn/race/learners/passive.py jattn/race/learners/reinforcement.py jattn/race/registry.py \
-  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/stages/__init__.py jattn/stages/tune_learners.py jattn/world/caregiver.py jattn/world/frames.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
-  jattn/world/subjects.py jattn/world/sway.py
+  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/passive_kernel.py \
+  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
+  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
+  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/perception/locate.py jattn/perception/nearest.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/course.py jattn/race/engine.py \
+  jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
+  jattn/race/learners/active.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
+  jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
+  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/tune_learners.py jattn/world/caregiver.py \
+  jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py \
+  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
+  jattn/world/sway.py
 $(RUNDIR)/learners_tuning.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn babble learners tuning) $(SOURCES_tune_learners)
 	$(JATTN) tune-learners $(COMMON)
 
@@ -205,17 +214,19 @@ SOURCES_compare_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/cor
   jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py \
   jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/learning/__init__.py \
   jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
-  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
-  jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
-  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/race/__init__.py jattn/race/control.py jattn/race/course.py jattn/race/engine.py \
-  jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
+  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/passive_kernel.py \
+  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
+  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
+  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/perception/locate.py jattn/perception/nearest.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/control.py jattn/race/course.py \
+  jattn/race/engine.py jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
   jattn/race/learners/active.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
   jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
   jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/compare_learners.py jattn/world/caregiver.py \
-  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py \
+  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
+  jattn/world/sway.py
 $(RUNDIR)/learners.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn babble learners) $(SOURCES_compare_learners)
 	$(JATTN) compare-learners $(COMMON)
 
@@ -232,16 +243,17 @@ SOURCES_draw_compare_learners := $(SOURCES_cli) data/earlier_world.yaml data/noi
   jattn/figures/plots.py jattn/figures/report.py jattn/figures/social_delay.py jattn/figures/sweep_report.py \
   jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
   jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
-  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
-  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
-  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/race/__init__.py jattn/race/control.py jattn/race/course.py jattn/race/experience.py \
-  jattn/race/learner.py jattn/race/learners/__init__.py jattn/race/learners/active.py \
-  jattn/race/learners/passive.py jattn/race/learners/reinforcement.py jattn/race/registry.py \
-  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/world/caregiver.py jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
-  jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/learning/passive_kernel.py jattn/learning/rbfn.py jattn/learning/reaching.py \
+  jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
+  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/perception/locate.py jattn/perception/nearest.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/control.py jattn/race/course.py \
+  jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
+  jattn/race/learners/active.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
+  jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
+  jattn/robot/robot.py jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py \
+  jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
+  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/figures/fig8.png: $(RUNDIR)/learners.npz $(SOURCES_draw_compare_learners)
 	$(JATTN) draw compare-learners $(COMMON)
 
@@ -257,11 +269,12 @@ SOURCES_active := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/geometry
   jattn/learning/attention.py jattn/learning/forward_model.py jattn/learning/rbfn.py \
   jattn/learning/reaching.py jattn/learning/social_delay.py jattn/learning/toy_choice.py \
   jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
-  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
-  jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
-  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/active.py jattn/world/caregiver.py \
-  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/nearest.py \
+  jattn/perception/stereo.py jattn/perception/tracker_model.py jattn/robot/__init__.py jattn/robot/face.py \
+  jattn/robot/gaze.py jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/active.py \
+  jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py \
+  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
+  jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/active.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn active) $(SOURCES_active)
 	$(JATTN) active $(COMMON)
 
@@ -281,7 +294,7 @@ SOURCES_render := $(SOURCES_cli) jattn/core/headset.py jattn/core/seeding.py jat
   jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
   jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py jattn/robot/__init__.py \
   jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py jattn/world/caregiver.py \
-  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py
+  jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py \
+  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py
 $(RUNDIR)/figures/observer.png: $(call section,run world render) $(SOURCES_render) $(INSTALLED)
 	$(JATTN) render $(COMMON)
