@@ -97,23 +97,25 @@ def _score(subjects: list[_Draws], noise: str, rng: np.random.Generator) -> Baye
     for draws in subjects:
         sigma = draws.noise_rad[noise]
         labels, poses = _add_noise(draws.validation, sigma, rng)
+        density = _Density(poses, draws.means)
         widths = [max(h, sigma) for h in BANDWIDTHS_RAD]  # never narrower than the noise
-        scores = [np.mean(np.argmax(_log_likelihood(poses, [(draws.means, h)]), axis=1) == labels)
-                  for h in widths]
-        models.append((draws.means, widths[int(np.argmax(scores))]))
+        # Widths the noise floor made equal are scored once (argmax keeps the first of a tie).
+        accuracy = {h: np.mean(np.argmax(density.log_likelihood(h), axis=1) == labels) for h in set(widths)}
+        models.append((draws.means, widths[int(np.argmax([accuracy[h] for h in widths]))]))
     count = len(subjects)
     same, cross, mixed_hits, mixed_count = np.zeros(count), np.full((count, count), np.nan), 0, 0
     for k, draws in enumerate(subjects):
         labels, poses = _add_noise(draws.test, draws.noise_rad[noise], rng)
-        for a, model in enumerate(models):
-            hits = np.mean(np.argmax(_log_likelihood(poses, [model]), axis=1) == labels)
+        per_model = [_Density(poses, means).log_likelihood(h) for means, h in models]
+        for a, log_likelihood in enumerate(per_model):
+            hits = np.mean(np.argmax(log_likelihood, axis=1) == labels)
             if a == k:
                 same[k] = hits
             else:
                 cross[a, k] = hits
         # The mixed test set has equal shares of the subjects: poses of subject k, scored
         # against the density that does not know who is looking.
-        mixed_hits += int(np.sum(np.argmax(_log_likelihood(poses, models), axis=1) == labels))
+        mixed_hits += int(np.sum(np.argmax(_mixture(per_model), axis=1) == labels))
         mixed_count += len(labels)
     return Bayes(same, mixed_hits / mixed_count, cross)
 
@@ -187,16 +189,31 @@ def _error_rad(arrays, rows: np.ndarray) -> float:
     return float(np.sqrt(np.mean(angles**2) / 2))
 
 
-def _log_likelihood(poses: np.ndarray, models: list[tuple[list[np.ndarray], float]]) -> np.ndarray:
-    """log p(x | c) (N, toys) of kernel densities (per-toy means, bandwidth), averaged over
-    ``models`` (subjects) in probability."""
-    per_model = []
-    for means_by_toy, bandwidth in models:
-        variance = bandwidth**2
-        columns = []
-        for means in means_by_toy:
-            squared = ((poses[:, None, :] - means[None, :, :]) ** 2).sum(axis=2)
-            columns.append(logsumexp(-squared / (2 * variance), axis=1) - np.log(len(means))
-                           - np.log(2 * np.pi * variance))
-        per_model.append(np.stack(columns, axis=1))
-    return logsumexp(np.stack(per_model), axis=0) - np.log(len(models))
+class _Density:
+    """The kernel densities of one subject's draws (per-toy means) at a set of poses, for any
+    bandwidth: the squared distances are computed once, so that each bandwidth costs one
+    exponential of them."""
+
+    def __init__(self, poses: np.ndarray, means_by_toy: list[np.ndarray]):
+        means = np.stack(means_by_toy)  # (toys, draws, 3)
+        # Axis by axis, the sum is the one ((x - mu)**2).sum(axis=-1) gives, without its
+        # (poses, toys, draws, 3) temporary.
+        squared = sum((poses[:, None, None, axis] - means[None, :, :, axis]) ** 2 for axis in range(3))
+        self.nearest = squared.min(axis=2)  # (poses, toys)
+        # Shifted by the nearest mean's distance, the largest term of each sum is exp(0) = 1:
+        # no underflow to log(0) however narrow the kernel (logsumexp's shift).
+        squared -= self.nearest[:, :, None]
+        self.excess = squared  # (poses, toys, draws), >= 0
+        self.draws = means.shape[1]
+
+    def log_likelihood(self, bandwidth_rad: float) -> np.ndarray:
+        """log p(x | c) (poses, toys) with kernel width ``bandwidth_rad``."""
+        variance = bandwidth_rad**2
+        total = np.exp(self.excess / (-2 * variance)).sum(axis=2)
+        return (np.log(total) - self.nearest / (2 * variance) - np.log(self.draws)
+                - np.log(2 * np.pi * variance))
+
+
+def _mixture(per_model: list[np.ndarray]) -> np.ndarray:
+    """log p(x | c) of the models' (subjects') densities averaged in probability."""
+    return logsumexp(np.stack(per_model), axis=0) - np.log(len(per_model))

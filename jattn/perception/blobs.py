@@ -7,6 +7,7 @@ change with shading, so a narrow hue window finds each object.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import cv2
@@ -43,15 +44,16 @@ def to_hsv(image_rgb: np.ndarray) -> np.ndarray:
     return cv2.cvtColor(image_rgb, cv2.COLOR_RGB2HSV)
 
 
-def colour_mask(hsv: np.ndarray, hue: float) -> np.ndarray:
-    """Binary mask (uint8 0/255) of pixels within the hue window, wrapping around red."""
+def colour_mask(hsv: np.ndarray, hue: float, out: np.ndarray | None = None) -> np.ndarray:
+    """Binary mask (uint8 0/255) of pixels within the hue window, wrapping around red; written
+    into ``out`` (zeros, the image's height and width) if given."""
     low, high = hue - HUE_TOLERANCE, hue + HUE_TOLERANCE
     ranges = [(max(low, 0), min(high, 179))]
     if low < 0:
         ranges.append((180 + low, 179))
     if high > 179:
         ranges.append((0, high - 180))
-    mask = np.zeros(hsv.shape[:2], dtype=np.uint8)
+    mask = np.zeros(hsv.shape[:2], dtype=np.uint8) if out is None else out
     for lo, hi in ranges:
         mask |= cv2.inRange(hsv, (int(np.ceil(lo)), MIN_SATURATION, MIN_VALUE),
                             (int(np.floor(hi)), 255, 255))
@@ -75,3 +77,52 @@ def find_blobs(hsv: np.ndarray, hue: float) -> list[Blob]:
         blobs.append(Blob(centroid_uv=centroid, area_px=float(area), touches_border=bool(border),
                           mask=local, origin_uv=(int(x), int(y))))
     return sorted(blobs, key=lambda blob: -blob.area_px)
+
+
+@dataclass(frozen=True)
+class Spot:
+    """A blob without its mask: centroid (u, v) px, area px, whether it touches the border."""
+
+    centroid_uv: np.ndarray
+    area_px: float
+    touches_border: bool
+
+
+def find_spots(hsv: np.ndarray, hues: Sequence[float]) -> list[list[Spot]]:
+    """Per colour of ``hues``, ``find_blobs``' blobs without their masks (the same centroids and
+    areas, largest first), from one labelling: the colours' masks stacked one above the other,
+    a row of zeros after each, which no 8-connected region crosses. The labels alone, then each
+    region's sums over its few pixels: OpenCV's own statistics pass visits every pixel (on the
+    five stacked 48x48 head-window masks, 6 us for the labels, ~85 us with the statistics)."""
+    height, width = hsv.shape[:2]
+    rows_per_colour = height + 1
+    stacked = np.zeros((len(hues), rows_per_colour, width), dtype=np.uint8)
+    for index, hue in enumerate(hues):
+        colour_mask(hsv, hue, out=stacked[index, :height])
+    masks = stacked.reshape(-1, width)
+    _, labels = cv2.connectedComponents(masks, connectivity=8)
+    spots: list[list[Spot]] = [[] for _ in hues]
+    lit = cv2.findNonZero(masks)  # the pixels' (u, v), in raster order; None if none
+    if lit is None:
+        return spots
+    col, row = lit.reshape(-1, 2).astype(np.int64).T
+    order = np.argsort(labels[row, col], kind="stable")  # by region, each in raster order
+    col, row = col[order], row[order]
+    region = labels[row, col]
+    starts = np.flatnonzero(np.concatenate(([True], region[1:] != region[:-1])))
+    ends = np.append(starts[1:], len(region))
+    area = ends - starts
+    left, right = np.minimum.reduceat(col, starts), np.maximum.reduceat(col, starts)
+    colour, top = np.divmod(row[starts], rows_per_colour)
+    bottom = row[ends - 1] - colour * rows_per_colour
+    # find_blobs' centroid is the box corner plus the mean offset in the box (x + m10/m00):
+    # the offsets' sums are exact integers either way, so the same division and addition give
+    # the same bits.
+    u = left + (np.add.reduceat(col, starts) - left * area) / area
+    v = top + (np.add.reduceat(row, starts) - row[starts] * area) / area
+    border = (left == 0) | (top == 0) | (right == width - 1) | (bottom == height - 1)
+    for i in np.flatnonzero(area >= MIN_AREA_PX):
+        spots[colour[i]].append(Spot(np.array([u[i], v[i]]), float(area[i]), bool(border[i])))
+    for per_colour in spots:
+        per_colour.sort(key=lambda spot: -spot.area_px)
+    return spots

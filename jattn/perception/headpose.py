@@ -20,9 +20,9 @@ import cv2
 import numpy as np
 
 from jattn.core.headset import MARKER_RADIUS_M, MARKERS_H
-from jattn.perception.blobs import find_blobs, hue_of, to_hsv
+from jattn.perception.blobs import find_spots, hue_of, to_hsv
 from jattn.perception.camera import PinholeCamera
-from jattn.perception.locate import RENDERED_SPHERE_AREA_FACTOR, ball_centre_pixel
+from jattn.perception.locate import RENDERED_SPHERE_AREA_FACTOR, ball_centre_pixels
 
 WINDOW_PX = 48  # at 1 m the head and headset span ~35 px of the 320x240 peripheral image
 MAX_REPROJECTION_PX = 0.8
@@ -58,23 +58,22 @@ def estimate_head_pose(image_rgb: np.ndarray, camera: PinholeCamera, distance_m:
         distance_m: rough distance to the markers (the last fit's), for their perspective
             correction and the size a whole marker should have.
     """
-    hsv = to_hsv(image_rgb)
-    points, used = [], []
+    centroids, used = [], []
     rho = float(np.arcsin(MARKER_RADIUS_M / distance_m))
     focal = float(np.sqrt(camera.K[0, 0] * camera.K[1, 1]))
     whole_area_px = np.pi * (focal * np.tan(rho)) ** 2 * RENDERED_SPHERE_AREA_FACTOR
-    for index, hue in enumerate(_HUES):
-        blobs = find_blobs(hsv, hue)
-        if len(blobs) > 1:
+    for index, spots in enumerate(find_spots(to_hsv(image_rgb), _HUES)):
+        if len(spots) > 1:
             return HeadPose(None, "marker ambiguous")
-        if not blobs or blobs[0].area_px < MIN_MARKER_AREA_RATIO * whole_area_px:
+        if not spots or spots[0].area_px < MIN_MARKER_AREA_RATIO * whole_area_px:
             continue
-        if blobs[0].touches_border:
+        if spots[0].touches_border:
             return HeadPose(None, "face at the window border")
-        points.append(ball_centre_pixel(camera, blobs[0].centroid_uv, rho))
+        centroids.append(spots[0].centroid_uv)
         used.append(index)
     if len(used) < MIN_MARKERS:
         return HeadPose(None, "marker missing")
+    points = ball_centre_pixels(camera, np.array(centroids), rho)
     model, image_points = _MODEL_H[used], np.array(points, dtype=np.float64)
     ok, rvec, tvec = cv2.solvePnP(model, image_points, camera.K, None, flags=cv2.SOLVEPNP_SQPNP)
     if not ok:
@@ -98,10 +97,5 @@ def find_headset(image_rgb: np.ndarray) -> np.ndarray | None:
     """Where the headset is in a whole image: the mean pixel (u, v) of its markers, if at least
     ``MIN_MARKERS`` of the five colours show as exactly one blob each (nothing else in the
     world has their colours: ``core/headset.py``), else None."""
-    hsv = to_hsv(image_rgb)
-    centres = []
-    for hue in _HUES:
-        blobs = find_blobs(hsv, hue)
-        if len(blobs) == 1:
-            centres.append(blobs[0].centroid_uv)
+    centres = [spots[0].centroid_uv for spots in find_spots(to_hsv(image_rgb), _HUES) if len(spots) == 1]
     return np.mean(centres, axis=0) if len(centres) >= MIN_MARKERS else None

@@ -76,13 +76,21 @@ def ball_centre_pixel(camera: PinholeCamera, centroid_uv: np.ndarray,
     with k = the centroid's normalised radius):
     2 alpha = atan(k) + asin(k cos(2 rho) / sqrt(1 + k^2)).
     """
+    return ball_centre_pixels(camera, np.asarray(centroid_uv, dtype=float)[None], angular_radius_rad)[0]
+
+
+def ball_centre_pixels(camera: PinholeCamera, centroids_uv: np.ndarray,
+                       angular_radius_rad: float) -> np.ndarray:
+    """``ball_centre_pixel`` of several balls of one angular radius, centroids (n, 2) -> (n, 2)."""
     focal, principal = np.diag(camera.K)[:2], camera.K[:2, 2]
-    normalised = (np.asarray(centroid_uv, dtype=float) - principal) / focal
-    k = float(np.hypot(*normalised))
-    if k < 1e-12:
-        return np.asarray(centroid_uv, dtype=float)
+    centroids = np.asarray(centroids_uv, dtype=float)
+    normalised = (centroids - principal) / focal
+    k = np.hypot(normalised[:, 0], normalised[:, 1])
+    on_axis = k < 1e-12  # the centroid is the centre; k would divide by zero
+    k = np.where(on_axis, 1.0, k)
     two_alpha = np.arctan(k) + np.arcsin(k * np.cos(2 * angular_radius_rad) / np.sqrt(1 + k * k))
-    return principal + normalised * (np.tan(two_alpha / 2) / k) * focal
+    centres = principal + normalised * (np.tan(two_alpha / 2) / k)[:, None] * focal
+    return np.where(on_axis[:, None], centroids, centres)
 
 
 def locate_ball(hsv_pair: tuple[np.ndarray, np.ndarray],
