@@ -161,8 +161,8 @@ SOURCES_draw_evaluate := $(SOURCES_cli) data/earlier_world.yaml data/noiseless_w
   jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
   jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
   jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
-  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
-  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/learning/reinforcement_kernel.py jattn/learning/social_delay.py jattn/perception/__init__.py \
+  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
   jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
   jattn/race/__init__.py jattn/race/course.py jattn/race/learner.py jattn/race/learners/__init__.py \
   jattn/race/learners/active.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
@@ -182,16 +182,16 @@ SOURCES_tune_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/g
   jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py jattn/learning/__init__.py \
   jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
   jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
-  jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
-  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/race/__init__.py jattn/race/course.py jattn/race/engine.py jattn/race/experience.py \
-  jattn/race/learner.py jattn/race/learners/__init__.py jattn/race/learners/active.py \
-  jattn/race/learners/passive.py jattn/race/learners/reinforcement.py jattn/race/registry.py \
-  jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
-  jattn/stages/__init__.py jattn/stages/tune_learners.py jattn/world/caregiver.py jattn/world/frames.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
-  jattn/world/subjects.py jattn/world/sway.py
+  jattn/learning/reinforcement.py jattn/learning/reinforcement_kernel.py jattn/learning/social_delay.py \
+  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
+  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/course.py jattn/race/engine.py \
+  jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
+  jattn/race/learners/active.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
+  jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
+  jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/tune_learners.py jattn/world/caregiver.py \
+  jattn/world/frames.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
+  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/learners_tuning.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn babble learners tuning) $(SOURCES_tune_learners)
 	$(JATTN) tune-learners $(COMMON)
 
@@ -206,11 +206,11 @@ SOURCES_compare_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/cor
   jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/learning/__init__.py \
   jattn/learning/active.py jattn/learning/attention.py jattn/learning/forward_model.py \
   jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/rbfn.py jattn/learning/reaching.py \
-  jattn/learning/reinforcement.py jattn/learning/social_delay.py jattn/perception/__init__.py \
-  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
-  jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/race/__init__.py jattn/race/control.py jattn/race/course.py jattn/race/engine.py \
-  jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
+  jattn/learning/reinforcement.py jattn/learning/reinforcement_kernel.py jattn/learning/social_delay.py \
+  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
+  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py \
+  jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/control.py jattn/race/course.py \
+  jattn/race/engine.py jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
   jattn/race/learners/active.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
   jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
   jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/compare_learners.py jattn/world/caregiver.py \
@@ -233,8 +233,8 @@ SOURCES_draw_compare_learners := $(SOURCES_cli) data/earlier_world.yaml data/noi
   jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
   jattn/learning/forward_model.py jattn/learning/gaze_session.py jattn/learning/passive.py \
   jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
-  jattn/learning/social_delay.py jattn/perception/__init__.py jattn/perception/blobs.py \
-  jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
+  jattn/learning/reinforcement_kernel.py jattn/learning/social_delay.py jattn/perception/__init__.py \
+  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/headpose.py \
   jattn/perception/locate.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
   jattn/race/__init__.py jattn/race/control.py jattn/race/course.py jattn/race/experience.py \
   jattn/race/learner.py jattn/race/learners/__init__.py jattn/race/learners/active.py \

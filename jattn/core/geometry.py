@@ -33,7 +33,7 @@ def slerp(a: np.ndarray, b: np.ndarray, fraction: float | np.ndarray) -> np.ndar
     """The direction ``fraction`` of the way from unit ``a`` to unit ``b`` along the great circle:
     (3,) for one fraction, (..., 3) for an array of them."""
     fraction = np.asarray(fraction, dtype=float)
-    angle = np.arccos(np.clip(a @ b, -1.0, 1.0))
+    angle = np.arccos(min(max(a @ b, -1.0), 1.0))  # np.clip's value; of a scalar it costs microseconds
     if angle < 1e-9:
         return np.broadcast_to(a, fraction.shape + (3,)).copy()
     return ((np.sin((1 - fraction) * angle)[..., None] * a + np.sin(fraction * angle)[..., None] * b)

@@ -4,6 +4,7 @@ tracker model (or rendered and tracked, a frame at a time, by the Gymnasium envi
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -22,7 +23,9 @@ class CaregiverFrames:
 
     She does not respond to Nico, so her events are planned ``BLOCK_EVENTS`` at a time (the
     draws from ``rng`` in the order one at a time would make them) and the tracker drawn for
-    all their frames at once (one query of its model instead of one per event)."""
+    all their frames at once (one query of its model instead of one per event). The frames planned
+    are arrays, which ``ahead`` shows and ``skip`` steps past without a ``step`` per frame
+    (``learning.gaze_session.PlannedStream``: the learner's compiled loop reads them)."""
 
     BLOCK_EVENTS = 64
 
@@ -39,19 +42,43 @@ class CaregiverFrames:
         self.interesting = -1
         self.events = 0  # gaze events begun
         self.true_direction = np.full(3, np.nan)  # her head's this frame (scoring and pictures only)
-        self._frames: list[tuple[np.ndarray, int, int, bool, np.ndarray]] = []  # (..., first frame, truth)
+        # The frames planned, in time order, from ``_next`` on not yet stepped through: perceived
+        # pose (n, 3), her toy (-1 off it), the interesting toy, an event's first frame, true direction (n, 3).
+        self._poses = np.empty((0, 3))
+        self._attended = self._interesting = np.empty(0, dtype=np.int64)
+        self._first = np.empty(0, dtype=bool)
+        self._truth = np.empty((0, 3))
+        self._next = 0
 
     def step(self, rng: np.random.Generator) -> tuple[np.ndarray, int, int]:
-        if not self._frames:
+        if self._next == len(self._first):
             self._plan(rng)
-        pose, attended, interesting, first, self.true_direction = self._frames.pop()
-        self.events += first
-        return pose, attended, interesting
+        frame = self._next
+        self.skip(1)
+        return self._poses[frame], int(self._attended[frame]), int(self._interesting[frame])
+
+    def ahead(self, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The frames ``step`` returns next (``learning.gaze_session.PlannedStream``): poses (n, 3),
+        attended (n,), interesting (n,); a block planned first when none are left."""
+        if self._next == len(self._first):
+            self._plan(rng)
+        frame = self._next
+        return self._poses[frame:], self._attended[frame:], self._interesting[frame:]
+
+    def skip(self, frames: int) -> None:
+        """Past the next ``frames`` planned frames, as that many ``step`` calls would go."""
+        stop = self._next + frames
+        if not 0 < frames <= len(self._first) - self._next:
+            raise ValueError(f"{frames} frames to skip, {len(self._first) - self._next} planned")
+        self.events += int(np.count_nonzero(self._first[self._next:stop]))
+        self.true_direction = self._truth[stop - 1]
+        self._next = stop
 
     def _plan(self, rng: np.random.Generator) -> None:
-        toys = range(len(self.people.toys_true_m))
-        subject = self.people.subjects[self.subject]
-        directions, labels = [], []
+        people = self.people
+        toys = range(len(people.toys_true_m))
+        subject = people.subjects[self.subject]
+        plans, attended_toys, interesting_toys = [], [], []
         for _ in range(self.block_events):
             fresh = [k for k in toys if k != self.interesting]
             self.interesting = fresh[int(rng.integers(len(fresh)))]
@@ -59,15 +86,23 @@ class CaregiverFrames:
             if rng.random() >= self.p_valid:
                 others = [k for k in toys if k != self.interesting]
                 attended = others[int(rng.integers(len(others)))]
-            plan = behaviour.plan_response(self.config.caregiver, subject, self.people.heads_m[self.subject],
-                                           self.people.eyes_m[self.subject], self.people.toys_true_m[attended],
-                                           0.0, 0.0, rng)
-            times = np.arange(0.0, plan.turns[-1].end_s + self.pause_s + 1e-9, FRAME_S)
-            directions.append(plan.directions_at(times))
-            on_toy = (times >= plan.rest_s) & (times < plan.leave_s)
-            labels += [(attended if on_toy[k] else -1, self.interesting, k == 0) for k in range(len(times))]
-        truth = np.concatenate(directions)
-        perceived = self.observe(truth)
-        frames = [(pose, attended, interesting, first, true)
-                  for pose, (attended, interesting, first), true in zip(perceived, labels, truth, strict=True)]
-        self._frames = frames[::-1]  # popped from the end: in time order
+            plans.append(behaviour.plan_response(self.config.caregiver, subject, people.heads_m[self.subject],
+                                                 people.eyes_m[self.subject], people.toys_true_m[attended],
+                                                 0.0, 0.0, rng))
+            attended_toys.append(attended)
+            interesting_toys.append(self.interesting)
+        # Each event's frames: np.arange(0.0, her return's end + pause_s + 1e-9, FRAME_S), its length
+        # and values (k * FRAME_S) as np.arange makes them.
+        counts = np.array([math.ceil((plan.turns[-1].end_s + self.pause_s + 1e-9) / FRAME_S) for plan in plans])
+        event = np.repeat(np.arange(len(plans)), counts)
+        into = np.arange(len(event)) - np.repeat(np.cumsum(counts) - counts, counts)
+        times = into * FRAME_S
+        truth = behaviour.directions_of(plans, times, counts)
+        on_toy = ((times >= np.array([plan.rest_s for plan in plans])[event])
+                  & (times < np.array([plan.leave_s for plan in plans])[event]))
+        self._poses = self.observe(truth)
+        self._attended = np.where(on_toy, np.array(attended_toys)[event], -1)
+        self._interesting = np.array(interesting_toys)[event]
+        self._first = into == 0
+        self._truth = truth
+        self._next = 0

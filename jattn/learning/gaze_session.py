@@ -30,10 +30,11 @@ by ``jattn tune-learners``):
 from __future__ import annotations
 
 import math
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from jattn.learning import reinforcement_kernel
 from jattn.learning.reinforcement import LOOKING_AT_HER, GazeFollowingAgent, ReinforcementParameters
 
 
@@ -62,6 +63,24 @@ class CaregiverStream(Protocol):
     toys are the truth: for the environment's reward and counters, never for the agent."""
 
     def step(self, rng: np.random.Generator) -> tuple[np.ndarray, int, int]: ...
+
+
+@runtime_checkable
+class PlannedStream(Protocol):
+    """A ``CaregiverStream`` that plans her frames ahead and shows them, so that ``Interaction``
+    runs a block of them at a time, compiled (``learning/reinforcement_kernel``)."""
+
+    def step(self, rng: np.random.Generator) -> tuple[np.ndarray, int, int]: ...
+
+    def ahead(self, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The frames ``step`` returns next, in order, as (poses (n, 3), attended (n,), interesting
+        (n,)), n >= 1: those planned, more planned first (from ``rng``, as ``step`` would) when
+        none are left."""
+        ...
+
+    def skip(self, frames: int) -> None:
+        """Past the first ``frames`` of ``ahead``, as that many ``step`` calls would go."""
+        ...
 
 
 class SyntheticCaregiver:
@@ -148,7 +167,12 @@ class Interaction:
         self.action = agent.act(self.state)
 
     def advance(self, steps: int) -> dict:
-        """``steps`` more frames; their counters (as ``run`` returns them)."""
+        """``steps`` more frames; their counters (as ``run`` returns them). Compiled when the agent,
+        habituation and stream are the project's own and the stream plans ahead
+        (``PlannedStream``); the plain loop below is the reference it reproduces bit for bit."""
+        if (type(self.agent) is GazeFollowingAgent and type(self.session.habituation) is Habituation
+                and isinstance(self.session.stream, PlannedStream)):
+            return self._advance_planned(steps)
         agent, session = self.agent, self.session
         state, action = self.state, self.action
         reward_total = 0.0
@@ -171,15 +195,53 @@ class Interaction:
             reward_total += reward
             state, action = next_state, next_action
         self.state, self.action = state, action
-        return {
-            "steps": steps,
-            "reward_total": reward_total,
-            "reward_mean": reward_total / steps if steps else math.nan,
-            "share_looking_at_her": at_her / steps if steps else math.nan,
-            "share_looking_at_interesting": at_interesting / steps if steps else math.nan,
-            "shifts_her_to_toy": shifts,
-            "share_followed": followed / shifts if shifts else math.nan,
-        }
+        return _counters(steps, reward_total, at_her, at_interesting, shifts, followed)
+
+    def _advance_planned(self, steps: int) -> dict:
+        """``advance`` through ``reinforcement_kernel.run_frames``, a block of the stream's frames
+        at a time: each block ends where the planned frames or the agent's uniforms do, and the
+        next are drawn as the plain loop draws them (frames first, then uniforms, in the frame
+        that needs them)."""
+        agent, session, stream = self.agent, self.session, self.session.stream
+        parameters, habituation = agent.parameters, session.habituation
+        constants = tuple(float(value) for value in (
+            parameters.learning_rate, parameters.rate_decay_visits, parameters.discount, parameters.temperature,
+            parameters.reward_face, parameters.reward_interesting_toy, parameters.reward_other_toy,
+            habituation._rise, habituation._keep))
+        levels = np.array(habituation.levels, dtype=float)
+        counters = np.zeros(4, dtype=np.int64)  # at her, at the interesting toy, shifts, followed
+        reward_total, done = 0.0, 0
+        while done < steps:
+            poses, attended, interesting = stream.ahead(session.rng)
+            uniforms, next_uniform = agent.uniform_block()
+            count = min(steps - done, len(attended), len(uniforms) - next_uniform)
+            ran, self.state, self.action, session.looking_at, _, reward_total = reinforcement_kernel.run_frames(
+                agent.q, agent.visits, agent.repeat_actions, levels, agent.states_at_her(poses[:count]),
+                attended[:count], interesting[:count], uniforms, next_uniform, self.state, self.action,
+                session.looking_at, session.attended, constants, parameters.algorithm == "q_learning",
+                agent.state_of(None, 0), counters, reward_total, reinforcement_kernel.COMPENSATED_SUM)
+            stream.skip(ran)
+            agent.used_uniforms(ran)
+            agent.steps += ran
+            session.pose, session.attended, session.interesting = (
+                poses[ran - 1], int(attended[ran - 1]), int(interesting[ran - 1]))
+            done += ran
+        habituation.levels[:] = levels.tolist()
+        at_her, at_interesting, shifts, followed = counters.tolist()
+        return _counters(steps, reward_total, at_her, at_interesting, shifts, followed)
+
+
+def _counters(steps: int, reward_total: float, at_her: int, at_interesting: int, shifts: int,
+              followed: int) -> dict:
+    return {
+        "steps": steps,
+        "reward_total": reward_total,
+        "reward_mean": reward_total / steps if steps else math.nan,
+        "share_looking_at_her": at_her / steps if steps else math.nan,
+        "share_looking_at_interesting": at_interesting / steps if steps else math.nan,
+        "shifts_her_to_toy": shifts,
+        "share_followed": followed / shifts if shifts else math.nan,
+    }
 
 
 def run(agent: GazeFollowingAgent, stream: CaregiverStream, steps: int, rng: np.random.Generator,

@@ -45,6 +45,8 @@ from typing import Literal
 
 import numpy as np
 
+from jattn.learning import reinforcement_kernel
+
 LOOKING_AT_HER = -1  # ``looking_at`` when Nico looks at the caregiver; 0..K-1 are the toys
 STAY, LOOK_AT_HER = 0, 1  # actions; toy k is action TOY_ACTION_OFFSET + k
 TOY_ACTION_OFFSET = 2
@@ -141,6 +143,7 @@ class GazeFollowingAgent:
         self.visits = np.zeros((self.states, self.actions), dtype=np.int64)  # updates of each Q(s, a)
         # The action that would repeat the current target, per state (masked in the softmax).
         self._repeat = [LOOK_AT_HER] * self._first_toy_state + [TOY_ACTION_OFFSET + k for k in range(self.toys)]
+        self.repeat_actions = np.array(self._repeat, dtype=np.int64)  # the same, for the compiled loop
         self._rng = rng
         self._uniforms = rng.random(_UNIFORM_BLOCK)
         self._next_uniform = 0
@@ -165,6 +168,17 @@ class GazeFollowingAgent:
         if 0 <= yaw_bin < self.parameters.yaw_bins and 0 <= pitch_bin < self.parameters.pitch_bins:
             return yaw_bin * self.parameters.pitch_bins + pitch_bin
         return self.off_grid_state
+
+    def states_at_her(self, head_poses: np.ndarray) -> np.ndarray:
+        """``state_of(pose, LOOKING_AT_HER)`` for each row of ``head_poses`` (N, 3), bit for bit
+        (compiled; the few poses at a bin's edge through ``state_of`` itself)."""
+        states, near_edge = reinforcement_kernel.states_at_her(
+            np.ascontiguousarray(head_poses, dtype=float), self.yaw_range_deg[0], self._yaw_bin_deg,
+            self.parameters.yaw_bins, self.pitch_range_deg[0], self._pitch_bin_deg, self.parameters.pitch_bins,
+            self.off_grid_state, self.lost_state)
+        for row in np.flatnonzero(near_edge):
+            states[row] = self.state_of(head_poses[row], LOOKING_AT_HER)
+        return states
 
     def pose_states(self, head_poses: np.ndarray) -> np.ndarray:
         """``state_of(pose, LOOKING_AT_HER)`` for each row of ``head_poses`` (N, 3)."""
@@ -198,6 +212,18 @@ class GazeFollowingAgent:
             if threshold < cumulative:
                 return action
         return max(action for action, weight in enumerate(weights) if weight > 0)  # float rounding
+
+    def uniform_block(self) -> tuple[np.ndarray, int]:
+        """The uniforms ``act`` draws from and the index of its next one, a fresh block drawn first
+        when this one is used up (as ``act`` draws it)."""
+        if self._next_uniform == _UNIFORM_BLOCK:
+            self._uniforms = self._rng.random(_UNIFORM_BLOCK)
+            self._next_uniform = 0
+        return self._uniforms, self._next_uniform
+
+    def used_uniforms(self, count: int) -> None:
+        """``count`` uniforms of ``uniform_block`` taken, as ``count`` calls of ``act`` take them."""
+        self._next_uniform += count
 
     def learn(self, state: int, action: int, reward: float, next_state: int, next_action: int) -> None:
         """One TD update of Q(state, action) towards reward + discount * (SARSA: Q of the next

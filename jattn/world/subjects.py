@@ -47,6 +47,7 @@ paper's accuracies.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -54,7 +55,7 @@ import numpy as np
 from jattn.config import CaregiverConfig, SubjectConfig
 from jattn.core.geometry import angles_from_ray_deg, slerp, unit
 from jattn.core.timing import FRAME_S
-from jattn.world.sway import Sway
+from jattn.world.sway import Sway, at_rad_each
 from jattn.world.sway import apply as apply_sway
 
 
@@ -206,6 +207,41 @@ class HeadPlan:
         return directions if self.sway is None else apply_sway(directions, self.sway.at_rad(times_s))
 
 
+def directions_of(plans: Sequence[HeadPlan], times_s: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """(sum(counts), 3): ``plans[e].directions_at`` the next ``counts[e]`` (>= 1) of ``times_s`` for
+    each plan in turn -- the same directions bit for bit (the same operations, element by
+    element), computed for all plans at once."""
+    times_s = np.asarray(times_s, dtype=float)
+    counts = np.asarray(counts)
+    plan_of = np.repeat(np.arange(len(plans)), counts)
+
+    def each(values: list[float]) -> np.ndarray:  # one value per plan -> one per time
+        return np.array(values, dtype=float)[plan_of]
+
+    share = np.zeros_like(times_s)
+    for index in range(max(len(plan.turns) for plan in plans)):
+        never = Turn(np.inf, 1.0, 0.0, 0.0)  # in a plan of fewer turns
+        turns = [plan.turns[index] if index < len(plan.turns) else never for plan in plans]
+        onset = each([turn.onset_s for turn in turns])
+        progress = _min_jerk((times_s - onset) / each([turn.duration_s for turn in turns]))
+        share = np.where(times_s >= onset, each([turn.from_share for turn in turns])
+                         + each([turn.to_share - turn.from_share for turn in turns]) * progress, share)
+    neutral = np.array([plan.neutral for plan in plans])[plan_of]
+    target = np.array([plan.target for plan in plans])[plan_of]
+    angle = np.arccos(np.clip([plan.neutral @ plan.target for plan in plans], -1.0, 1.0))  # slerp's, per plan
+    with np.errstate(divide="ignore", invalid="ignore"):  # a plan of no turn: its neutral (below)
+        directions = ((np.sin((1 - share) * angle[plan_of])[:, None] * neutral
+                       + np.sin(share * angle[plan_of])[:, None] * target) / np.sin(angle)[plan_of][:, None])
+    directions = np.where((angle < 1e-9)[plan_of][:, None], neutral, directions)
+    swaying = np.array([plan.sway is not None for plan in plans])
+    if swaying.any():
+        rows = swaying[plan_of]
+        offsets = at_rad_each([plan.sway for plan in plans if plan.sway is not None], times_s[rows],
+                              counts[swaying])
+        directions[rows] = apply_sway(directions[rows], offsets)
+    return directions
+
+
 def turn_duration_s(settings: CaregiverConfig, amplitude_deg: float, rng: np.random.Generator) -> float:
     """A head turn's duration from the main sequence, with its per-movement spread."""
     typical = settings.turn_base_s + settings.turn_s_per_deg * amplitude_deg
@@ -218,9 +254,10 @@ def plan_response(settings: CaregiverConfig, subject: SubjectConfig, head_m: np.
     """Draw the subject's head response to a point (arm from ``start_s`` to ``complete_s``),
     looking from Nico's eyes (``eyes_m``) to the toy at ``toy_m``."""
     neutral = unit(eyes_m - head_m)
-    share = float(np.clip(rng.normal(subject.head_share, subject.head_share_sd), 0.05, 1.0))
+    # min and max: np.clip's value (np.clip of a scalar costs microseconds, per response).
+    share = min(max(float(rng.normal(subject.head_share, subject.head_share_sd)), 0.05), 1.0)
     target = slerp(neutral, unit(toy_m - head_m), share)
-    amplitude_deg = float(np.degrees(np.arccos(np.clip(neutral @ target, -1.0, 1.0))))
+    amplitude_deg = float(np.degrees(np.arccos(min(max(neutral @ target, -1.0), 1.0))))
     latency = max(float(rng.normal(subject.latency_mean_s, subject.latency_sd_s)), settings.min_latency_s)
     turns: list[Turn] = []
     if subject.style == "M":

@@ -15,6 +15,7 @@ learner reading her mid-dwell) draws from the stationary distribution directly.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,6 +56,29 @@ class Sway:
         return np.stack([np.interp(frames, grid, steps[:, axis]) for axis in range(AXES)], axis=1)
 
 
+def at_rad_each(sways: Sequence[Sway], times_s: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """(sum(counts), 2): ``sways[e].at_rad`` at the next ``counts[e]`` (>= 1) of ``times_s`` for each
+    sway in turn (sways of one ``settings``) -- the same offsets bit for bit, their paths filtered
+    and interpolated for all sways at once: ``np.interp``'s arithmetic on a path's grid of whole
+    frames (on a grid point its value, else the slope to the next point times the way past it, plus
+    its value)."""
+    settings = sways[0].settings
+    if any(sway.settings != settings for sway in sways):
+        raise ValueError("at_rad_each reads the sways of one caregiver settings")
+    frames = np.asarray(times_s, dtype=float) / FRAME_S
+    ends = np.cumsum(counts)
+    lengths = np.array([int(np.ceil(frames[end - count:end].max(initial=0.0))) + 1
+                        for count, end in zip(counts, ends, strict=True)])
+    paths = paths_rad(settings, lengths, [np.random.default_rng(sway.seed) for sway in sways])
+    column = np.repeat(np.arange(len(sways)), counts)
+    below = np.minimum(np.floor(frames), lengths[column] - 1)  # its path's last point at most
+    row = below.astype(np.int64)
+    on_point = frames == below
+    after = np.where(on_point, row, row + 1)
+    between = (paths[after, column] - paths[row, column]) * (frames - below)[:, None] + paths[row, column]
+    return np.where(on_point[:, None], paths[row, column], between)
+
+
 def still_step_deg(settings: CaregiverConfig) -> float:
     """The largest step between 10 Hz frames (deg) of a head that is not turning: 0.05 deg, plus 4
     sd of her sway's step (the OU step of each axis, sd * sqrt(2 (1 - a)), times sqrt 2)."""
@@ -71,6 +95,20 @@ def path_rad(settings: CaregiverConfig, frames: int, rng: np.random.Generator) -
     shocks = rng.standard_normal((max(frames, 1), AXES)) * sd
     shocks[1:] *= np.sqrt(1 - a * a)  # the first row: the stationary start
     return lfilter([1.0], [1.0, -a], shocks, axis=0)[:frames]
+
+
+def paths_rad(settings: CaregiverConfig, lengths: Sequence[int],
+              rngs: Sequence[np.random.Generator]) -> np.ndarray:
+    """(max(lengths), len(lengths), 2): ``path_rad(settings, lengths[e], rngs[e])`` in column e (each
+    of >= 1 frames; past its end, the filter run on over zeros), bit for bit, filtered at once."""
+    sd = np.radians(settings.sway_sd_deg)
+    a = float(np.exp(-FRAME_S / settings.sway_time_constant_s))
+    shocks = np.zeros((max(lengths), len(lengths), AXES))
+    for column, (length, rng) in enumerate(zip(lengths, rngs, strict=True)):
+        shocks[:length, column] = rng.standard_normal((length, AXES))
+    shocks *= sd
+    shocks[1:] *= np.sqrt(1 - a * a)  # the first row: the stationary start
+    return lfilter([1.0], [1.0, -a], shocks, axis=0)
 
 
 def stationary_rad(settings: CaregiverConfig, count: int, rng: np.random.Generator) -> np.ndarray:

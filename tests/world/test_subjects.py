@@ -1,8 +1,11 @@
+import dataclasses
+
 import numpy as np
 import pytest
 
 from jattn.config import CaregiverConfig, SubjectConfig, load_config
-from jattn.core.geometry import angle_deg, angles_from_ray_deg
+from jattn.core.geometry import angle_deg, angles_from_ray_deg, unit
+from jattn.core.timing import FRAME_S
 from jattn.world import subjects
 from tests.conftest import DEFAULT_CONFIG
 
@@ -125,3 +128,20 @@ def test_head_covers_its_share_of_the_gaze_shift_and_comes_back():
     away = angle_deg(episode.directions, np.tile(neutral, (len(episode.directions), 1)))
     assert away.max() == pytest.approx(0.4 * gaze_shift, rel=1e-6)
     assert away[0] == pytest.approx(0.0, abs=1e-5) and away[-1] == pytest.approx(0.0, abs=1e-5)
+
+
+def test_directions_of_many_plans_are_each_plans_own_bit_for_bit():
+    # Plans of every style, swaying and not, one that never turns away (its target Nico's eyes),
+    # at times on the 10 Hz clock and between its frames: one call, each plan's own directions.
+    rng = np.random.default_rng(8)
+    plans = [subjects.plan_response(CaregiverConfig(sway_sd_deg=sway_deg),
+                                    SubjectConfig(style, 0.9, 0.3, 0.5, 1.5), SEAT, EYES,
+                                    TABLE[rng.integers(6)], 0.5, 2.0, rng)
+             for style in "MPL" for sway_deg in (0.0, 0.5) for _ in range(4)]
+    neutral = unit(EYES - SEAT)
+    plans.append(dataclasses.replace(plans[-1], target=neutral, neutral=neutral))
+    times = [np.arange(0.0, plan.turns[-1].end_s + 1.0 + 1e-9, FRAME_S) if k % 2
+             else np.sort(rng.uniform(0.0, 8.0, rng.integers(1, 60))) for k, plan in enumerate(plans)]
+    together = subjects.directions_of(plans, np.concatenate(times), np.array([len(t) for t in times]))
+    one_by_one = [plan.directions_at(t) for plan, t in zip(plans, times, strict=True)]
+    np.testing.assert_array_equal(together, np.concatenate(one_by_one))

@@ -61,3 +61,15 @@ def test_the_still_step_grows_with_the_sway():
     assert sway.still_step_deg(CaregiverConfig()) == sway.STILL_STEP_DEG
     steps = [sway.still_step_deg(dataclasses.replace(SWAYING, sway_sd_deg=sd)) for sd in (0.25, 0.5, 1.0)]
     assert steps == sorted(steps) and steps[1] < 2.0  # far below a turn's 5-15 deg per frame
+
+
+def test_paths_filtered_at_once_are_each_paths_own_bit_for_bit():
+    lengths = [1, 7, 40, 3]
+    together = sway.paths_rad(SWAYING, lengths, [np.random.default_rng(seed) for seed in range(4)])
+    assert together.shape == (40, 4, 2)
+    for column, length in enumerate(lengths):
+        np.testing.assert_array_equal(together[:length, column],
+                                      sway.path_rad(SWAYING, length, np.random.default_rng(column)))
+    with pytest.raises(ValueError, match="one caregiver settings"):
+        sway.at_rad_each([sway.Sway(SWAYING, 1), sway.Sway(CaregiverConfig(sway_sd_deg=0.2), 2)],
+                         np.zeros(2), np.array([1, 1]))
