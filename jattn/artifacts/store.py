@@ -30,6 +30,7 @@ from jattn.artifacts.digests import config_digest, npz_bytes, plain, sha256_byte
 from jattn.artifacts.provenance import git_state, library_versions
 from jattn.artifacts.run_folder import fsync_folder, os_reason, prepare, run_lock
 from jattn.core.errors import InputError
+from jattn.core.yaml_file import safe_load
 
 
 @dataclass(frozen=True)
@@ -136,7 +137,7 @@ def commit_files(run_dir: Path, name: str, payload: bytes, header: bytes) -> Non
     """Replace ``name`` in ``run_dir`` with an npz and a header written elsewhere (a sweep's
     worker sends them), as a write replaces it; refused if the header is not the npz's."""
     try:
-        meta = yaml.safe_load(header.decode("utf-8"))
+        meta = safe_load(header.decode("utf-8"))
     except (yaml.YAMLError, UnicodeDecodeError):
         meta = None
     if not isinstance(meta, dict) or meta.get("npz_sha256") != sha256_bytes(payload):
@@ -220,7 +221,7 @@ def _header(run_dir: Path, name: str, digest: str) -> tuple[dict[str, Any] | Non
 
 def _read_yaml(path: Path) -> Any:
     try:
-        return yaml.safe_load(path.read_text(encoding="utf-8"))
+        return safe_load(path.read_text(encoding="utf-8"))
     except (OSError, yaml.YAMLError, UnicodeDecodeError):
         return None
 
@@ -232,7 +233,7 @@ def _refuse_header(run_dir: Path, name: str, schema: str, rerun: str) -> None:
     if not yaml_path.is_file():
         raise InputError(f"{yaml_path} not found; run `{rerun}` first")
     try:
-        meta = yaml.safe_load(yaml_path.read_text(encoding="utf-8"))
+        meta = safe_load(yaml_path.read_text(encoding="utf-8"))
     except (yaml.YAMLError, UnicodeDecodeError) as exc:
         raise InputError(f"{yaml_path} is not valid YAML ({_first_line(exc)}); rerun `{rerun}`") from None
     if not isinstance(meta, dict) or "schema" not in meta or "npz_sha256" not in meta:
