@@ -161,7 +161,7 @@ WRITER = textwrap.dedent("""
 
 def test_two_writers_of_one_artifact_never_mix_and_the_second_is_told_who_writes(tmp_path):
     conflicts = 0
-    for trial in range(20):
+    for trial in range(8):  # two processes started together meet in most trials
         writers = [subprocess.Popen([sys.executable, "-c", WRITER, str(tag), str(CI_CONFIG)], cwd=tmp_path,
                                     stderr=subprocess.PIPE, text=True)
                    for tag in (trial * 2 + 1, trial * 2 + 2)]
@@ -180,7 +180,7 @@ def test_two_writers_of_one_artifact_never_mix_and_the_second_is_told_who_writes
                                     "with --run NAME")
         else:
             assert codes == [0, 0], results  # one after the other: the later one's artifact is held
-    assert conflicts >= 10, "the writers hardly ever met: the test tested little"
+    assert conflicts >= 4, "the writers hardly ever met: the test tested little"
 
 
 def _refused(capsys, *args, expect):

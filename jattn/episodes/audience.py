@@ -10,6 +10,7 @@ from jattn.config import CollectConfig, SubjectConfig
 from jattn.core.errors import InputError
 from jattn.robot.robot import Robot
 from jattn.world.caregiver import CaregiverBody
+from jattn.world.nico.model import Gaze
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,10 @@ def engage(robot: Robot, person: CaregiverBody, head_m: np.ndarray, collect: Col
         InputError: Nico cannot find her face (a config problem: seat or search gaze).
     """
     person.seat(head_m)
+    # She looks at Nico's eyes as they are when it searches for her, not as the scene's last
+    # visit (or a fresh scene) left its head: her facing, and so the face Nico finds and
+    # fixates for all her episodes, is the same whatever came before.
+    robot.look(Gaze.of(collect.face_search_gaze))
     person.face(robot.eyes_centre_m() - head_m)
     face = robot.find_face(collect.face_search_gaze)
     if face is None:
