@@ -111,8 +111,9 @@ class Shapes:
         with np.errstate(divide="ignore", invalid="ignore"):  # edges that do not cross are dropped below
             t = (near_m - depth[:, a]) / (depth[:, b] - depth[:, a])
             cut = eye[:, a] + t[..., None] * (eye[:, b] - eye[:, a])  # where edges cross the near plane
-        points = np.concatenate([eye, cut], axis=1)
         keep = np.concatenate([front, crossing], axis=1)
+        # Zeros for the dropped points: an edge that does not cross the plane has no point there.
+        points = np.where(keep[..., None], np.concatenate([eye, cut], axis=1), 0.0)
         clip_w = -points[..., 2]
         safe_w = np.where(keep, clip_w, 1.0)
         u = ((points @ projection_gl[0, :3] + projection_gl[0, 3]) / safe_w + 1.0) / 2.0 * width_px
