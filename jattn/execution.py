@@ -4,8 +4,8 @@ command does, and what a sweep does for each of its points."""
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
-from contextlib import nullcontext
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 from typing import Any
 
@@ -38,12 +38,13 @@ def draw_figures(item: Stage, config: Config, run_dir: Path, artifacts: dict[str
             say(f"wrote {path}")
 
 
-def _compute(module: Any, config: Config, keywords: dict[str, Any], progress: Progress) -> tuple[dict, dict]:
-    """``module.run`` with one BLAS thread in this process and in each worker it starts. The
-    stages run in parallel by processes (``--jobs``, and make's two at once); a second BLAS
-    thread per process on two cores only contends with them (measured beside another process,
-    a 400x300 least squares: SVD 15 ms with one thread, 19 ms with two; QR 8 ms vs 50 ms),
-    and results do not depend on how many threads a machine would give.
+@contextmanager
+def _computing(keywords: dict[str, Any]) -> Iterator[None]:
+    """One BLAS thread in this process and in each worker it starts, and this process's core
+    lease. The stages run in parallel by processes (``--jobs``, and make's two at once); a second
+    BLAS thread per process on two cores only contends with them (measured beside another
+    process, a 400x300 least squares: SVD 15 ms with one thread, 19 ms with two; QR 8 ms vs
+    50 ms), and results do not depend on how many threads a machine would give.
 
     A stage in one process computes under a core lease (``core/cores``: make's stages side by
     side share the cores); one with workers leases per task in them instead, and its own
@@ -52,8 +53,8 @@ def _compute(module: Any, config: Config, keywords: dict[str, Any], progress: Pr
     from threadpoolctl import threadpool_limits
 
     own = lease() if keywords.get("jobs", 1) == 1 else nullcontext()
-    with threadpool_limits(limits=1), parallel_config(backend="loky", inner_max_num_threads=1), own:
-        return module.run(config, **keywords, progress=progress)
+    with own, threadpool_limits(limits=1), parallel_config(backend="loky", inner_max_num_threads=1):
+        yield
 
 
 def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, Any] | None = None,
@@ -70,9 +71,11 @@ def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, An
     module = item.load()
     with writing(run_dir, item.artifact, f"jattn {item.command}"):
         data = {inp.kind.name: artifacts[inp.kind.name] for inp in item.inputs if inp.to_run}
-        began = time.perf_counter()
-        arrays, metrics = _compute(module, config, {**data, **(keywords or {})}, progress)
-        wall_s = time.perf_counter() - began
+        keywords = {**data, **(keywords or {})}
+        with _computing(keywords):
+            began = time.perf_counter()  # once it holds its core: the wall of its own compute
+            arrays, metrics = module.run(config, **keywords, progress=progress)
+            wall_s = time.perf_counter() - began
         # The inputs as loaded (a file replaced since would be recorded as what was not used).
         path = write_artifact(run_dir, item.artifact, arrays, schema=item.kind.schema, seed=config.run.seed,
                               config=config.section(*item.sections), metrics=metrics,

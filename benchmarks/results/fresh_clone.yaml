@@ -1,5 +1,5 @@
 machine:
-  os: Linux 6.18.44-fc-v2836
+  os: Linux 6.18.44-fc-v3296
   cpu: AMD EPYC
   cores: 2
   memory_gb: 23.5
@@ -10,12 +10,16 @@ note: each target in a fresh clone, in the order given to one run of this script
   and installing jattn
 targets:
   all:
-    wall_s: 1234.6
+    wall_s: 798.2
+    reference_s: 3.17
+    in_references: 251.8
     exit_code: 0
     installs: true
-    commit: 37a23e83bcd8dfb738215859ad8bbff81e50dafe
+    largest_process_mb: 509
+    venv_mb: 1135
+    commit: 30d2285f40bfb1e9ddf80ada7f64ac18c31d7146
     dirty: false
-    created_utc: '2026-12-18T04:02:01Z'
+    created_utc: '2026-12-20T00:57:14Z'
   active:
     wall_s: 552.2
     exit_code: 0
@@ -24,11 +28,13 @@ targets:
     dirty: false
     created_utc: '2026-12-18T04:02:01Z'
   test:
-    wall_s: 408.3
+    wall_s: 142.6
+    reference_s: 3.26
+    in_references: 43.7
     exit_code: 0
-    installs: true
-    largest_process_mb: 535
-    venv_mb: 932
-    commit: a96198f75a3a8eca977549d53ed0e3413053aa4f
+    installs: false
+    largest_process_mb: 631
+    venv_mb: 1135
+    commit: 30d2285f40bfb1e9ddf80ada7f64ac18c31d7146
     dirty: false
-    created_utc: '2026-12-18T04:57:39Z'
+    created_utc: '2026-12-20T00:59:44Z'

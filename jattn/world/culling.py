@@ -97,11 +97,11 @@ class Shapes:
         return positions[:, None] + np.einsum("skj,sij->ski", self._local, rotation)
 
     def pixel_boxes(self, view_gl: np.ndarray, projection_gl: np.ndarray, width_px: int,
-                    height_px: int) -> np.ndarray:
+                    height_px: int, corners: np.ndarray | None = None) -> np.ndarray:
         """Per shape, the pixels (u0, v0, u1, v1), half-open and inside the image, that its box can
         cover in a view (S, 4), int; a row with u0 >= u1 covers none. The part of a box nearer
         than the near plane is cut off first, as the renderer clips it."""
-        corners = self.corners_world()
+        corners = self.corners_world() if corners is None else corners
         eye = corners @ view_gl[:3, :3].T + view_gl[:3, 3]
         near_m = projection_gl[2, 3] / (projection_gl[2, 2] - 1.0)  # GL: z_ndc = -1 at z_eye = -near
         depth = -eye[..., 2]
@@ -143,6 +143,7 @@ class Culler:
         self.groups: dict[str, Shapes] = {}
         self._moves = {"arms": 0, "still": 0}
         self._kept: dict[tuple[str, int], tuple[int, np.ndarray, np.ndarray]] = {}
+        self._corners: dict[str, tuple[int, np.ndarray]] = {}  # group: (moves, its boxes' corners)
 
     def add(self, group: str, shapes: list[Shape]) -> None:
         self.groups[group] = Shapes(self._p, self._client, shapes)
@@ -172,7 +173,10 @@ class Culler:
         if kept is None or kept[0] != moves or kept[1] is not view_gl:
             if len(self._kept) > 64:  # eye views of gazes gone by
                 self._kept = {}
-            boxes = self.groups[group].pixel_boxes(view_gl, self._projection_gl, *self._size)
+            if self._corners.get(group, (None,))[0] != moves:  # both eyes bound the same corners
+                self._corners[group] = (moves, self.groups[group].corners_world())
+            boxes = self.groups[group].pixel_boxes(view_gl, self._projection_gl, *self._size,
+                                                   self._corners[group][1])
             kept = self._kept[group, id(view_gl)] = (moves, view_gl, boxes)
         return kept[2]
 

@@ -81,6 +81,7 @@ class Scene:
         self._eye_views: dict[str, EyeView] = {}  # as the head is turned now (``set_gaze`` clears)
         self._culler: culling.Culler | None = None  # the visual shapes (``sought_view``, ``render_her``)
         self._alone: int | None = None  # a client where she sits alone (``render_her``)
+        self._arms_set: dict[str, np.ndarray] = {}  # each arm's angles as last set (rad)
 
     def __enter__(self) -> Scene:
         self._p, self._client = connect(self.gui)
@@ -134,6 +135,10 @@ class Scene:
         specs = nico.arm_joints(side or self.config.arm)
         angles = np.asarray(joint_angles, dtype=float)
         clipped = np.clip(angles, [s.lower_rad for s in specs], [s.upper_rad for s in specs])
+        arm = side or self.config.arm
+        if arm in self._arms_set and np.array_equal(self._arms_set[arm], clipped):
+            return clipped  # held where it is (every frame of a point's hold): nothing moves
+        self._arms_set[arm] = clipped.copy()
         self._culler.moved("arms")
         for spec, angle in zip(specs, clipped, strict=True):
             self._p.resetJointState(self.robot, self._joints[spec.name], float(angle),
