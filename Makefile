@@ -47,6 +47,10 @@ export JATTN_RUNS := $(abspath $(RUNS))
 RUNDIR := $(RUNS)/$(RUN)
 ifdef SIDE_BY_SIDE
 export JATTN_CORE_LEASES := $(JATTN_RUNS)/.cores
+# Off the critical path (babble -> ... -> evaluate -> report): these fill the cores it leaves idle
+# (private: the stages they depend on, made for them, keep their own priority).
+$(RUNDIR)/reach_curve.npz $(RUNDIR)/learners.npz $(RUNDIR)/learners_tuning.npz: \
+  private JATTN := JATTN_CORE_PRIORITY=later $(JATTN)
 endif
 COMMON := --config $(CONFIG) --run $(RUN)
 # Code enters per rule: each rule of stages.mk depends on the jattn/**/*.py files its command can

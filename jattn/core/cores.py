@@ -8,7 +8,9 @@ folder (the Makefile sets it for the rules it runs in parallel), every unit of w
 stage's compute in its own process, each task of its workers -- holds one of ``os.cpu_count()``
 leases while it computes: file locks there, released by the kernel when a process dies. A unit
 waits for a free lease, so a worker started beside another stage's computes only when a core
-is free, and takes the core as soon as one is. Without the variable, leases are free.
+is free, and takes the core as soon as one is. A stage off the critical path
+(``JATTN_CORE_PRIORITY=later``) takes a free core only while no other unit waits: it fills the
+cores the chain to the evaluation leaves idle. Without ``JATTN_CORE_LEASES``, leases are free.
 
 A process holds at most one lease: a lease asked for inside another (a stage's tasks run in
 its own process with ``--jobs 1``) is the outer one.
@@ -26,7 +28,11 @@ from pathlib import Path
 from typing import Any
 
 LEASES_VARIABLE = "JATTN_CORE_LEASES"
+# "later": this process's units give a free core to any unit of another stage that waits for one
+# (the Makefile's rules off the critical path: reach-curve, compare-learners).
+PRIORITY_VARIABLE = "JATTN_CORE_PRIORITY"
 POLL_S = 0.02  # how often a waiting unit looks for a free lease (units last seconds)
+KEEP_S = 5.0  # a core a first unit left stays free this long for the next (make starts it in ~2 s)
 
 _held = 0  # this process's nesting depth of leases
 
@@ -55,22 +61,54 @@ def lease() -> Iterator[None]:
         yield
     finally:
         _held -= 1
+        if os.environ.get(PRIORITY_VARIABLE) != "later":
+            os.utime(handle)  # kept a moment for the next unit that goes first (_kept_for_the_next)
         fcntl.flock(handle, fcntl.LOCK_UN)
         os.close(handle)
 
 
 def _acquire(folder: Path) -> int:
-    """A locked lease file's descriptor, waiting until one is free."""
+    """A locked lease file's descriptor, waiting until one is free; a unit of ``later`` priority
+    takes a free one only while no other unit waits for one."""
     slots = [folder / f"core-{k}.lock" for k in range(cores())]
-    while True:
-        for slot in slots:
-            handle = os.open(slot, os.O_RDWR | os.O_CREAT, 0o644)
-            try:
-                fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
-                return handle
-            except BlockingIOError:
-                os.close(handle)
-        time.sleep(POLL_S)
+    later = os.environ.get(PRIORITY_VARIABLE) == "later"
+    waiting = os.open(folder / "waiting.lock", os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        if not later:  # shared: seen by the later units, which hold it exclusively to look
+            fcntl.flock(waiting, fcntl.LOCK_SH)
+        while True:
+            if not later or _nobody_waits(waiting):
+                for slot in slots:
+                    if later and _kept_for_the_next(slot):
+                        continue
+                    handle = os.open(slot, os.O_RDWR | os.O_CREAT, 0o644)
+                    try:
+                        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                        return handle
+                    except BlockingIOError:
+                        os.close(handle)
+            time.sleep(POLL_S)
+    finally:
+        os.close(waiting)  # and with it its lock
+
+
+def _kept_for_the_next(slot: Path) -> bool:
+    """Whether a unit that goes first left this core a moment ago: it stays free for the next stage
+    of its chain (make starts it within a second or two), which a long unit of later priority
+    would otherwise hold for all of its length."""
+    try:
+        return time.time() - slot.stat().st_mtime < KEEP_S
+    except FileNotFoundError:
+        return False
+
+
+def _nobody_waits(waiting: int) -> bool:
+    try:
+        fcntl.flock(waiting, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return False
+    fcntl.flock(waiting, fcntl.LOCK_UN)
+    return True
 
 
 class Leased:
