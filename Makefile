@@ -6,7 +6,7 @@ ifeq ($(filter grouped-target,$(.FEATURES)),)
 $(error GNU Make 4.3 or later is needed (this is $(MAKE_VERSION)): it makes several files with one recipe)
 endif
 # Independent rules at once, without typing -j: reach-curve, the figures and compare-learners run
-# beside the babble -> ... -> collect-headpose -> train-rbfn -> evaluate chain, one per core.
+# beside the babble -> ... -> collect-headpose -> train-rbfn -> evaluate chain.
 # Output is grouped per rule (--output-sync): a stage's lines appear together when it ends, and
 # its progress bar, which needs a terminal, is not drawn. A -j given on the command line wins
 # (make 4.3 lets it override this; 4.4 shows it in MAKEFLAGS, which this checks); `make -j1` runs
@@ -20,7 +20,9 @@ SERIAL_GOALS := test lint bench bench-seeds bench-sweep seeds sensitivity tune-l
   registry venv clean measurements docs-check
 ifeq ($(filter -j% --jobs%,$(MAKEFLAGS)),)
 ifneq ($(filter-out $(SERIAL_GOALS),$(or $(MAKECMDGOALS),all)),)
-MAKEFLAGS += --jobs=$(NPROC) --output-sync=target
+# Two rules more than cores: the stages off the critical path (reach-curve, compare-learners) wait
+# for cores the chain leaves idle (core leases), and must not hold the make slot its next stage needs.
+MAKEFLAGS += --jobs=$(shell expr $(NPROC) + 2) --output-sync=target
 SIDE_BY_SIDE := yes
 endif
 endif
@@ -147,7 +149,7 @@ docs-check: $(INSTALLED)
 	$(BIN)/python -m jattn.docs.measurements --check
 
 test: $(INSTALLED)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q --durations=15
 	$(BIN)/ruff check jattn tests benchmarks
 	$(BIN)/lint-imports
 

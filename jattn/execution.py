@@ -39,7 +39,7 @@ def draw_figures(item: Stage, config: Config, run_dir: Path, artifacts: dict[str
 
 
 @contextmanager
-def _computing(keywords: dict[str, Any]) -> Iterator[None]:
+def _computing(item: Stage, keywords: dict[str, Any]) -> Iterator[None]:
     """One BLAS thread in this process and in each worker it starts, and this process's core
     lease. The stages run in parallel by processes (``--jobs``, and make's two at once); a second
     BLAS thread per process on two cores only contends with them (measured beside another
@@ -52,7 +52,10 @@ def _computing(keywords: dict[str, Any]) -> Iterator[None]:
     from joblib import parallel_config
     from threadpoolctl import threadpool_limits
 
-    own = lease() if keywords.get("jobs", 1) == 1 else nullcontext()
+    # A stage with workers (``--jobs``, unless given as 1) leases per task; holding one here too
+    # would keep a core from its own workers -- and two such stages side by side from both.
+    with_workers = any(option.keyword == "jobs" for option in item.options) and keywords.get("jobs") != 1
+    own = nullcontext() if with_workers else lease()
     with own, threadpool_limits(limits=1), parallel_config(backend="loky", inner_max_num_threads=1):
         yield
 
@@ -72,7 +75,7 @@ def run_stage(item: Stage, config: Config, run_dir: Path, keywords: dict[str, An
     with writing(run_dir, item.artifact, f"jattn {item.command}"):
         data = {inp.kind.name: artifacts[inp.kind.name] for inp in item.inputs if inp.to_run}
         keywords = {**data, **(keywords or {})}
-        with _computing(keywords):
+        with _computing(item, keywords):
             began = time.perf_counter()  # once it holds its core: the wall of its own compute
             arrays, metrics = module.run(config, **keywords, progress=progress)
             wall_s = time.perf_counter() - began

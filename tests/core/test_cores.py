@@ -49,3 +49,28 @@ def test_leases_are_free_without_the_variable(monkeypatch):
     monkeypatch.delenv(cores.LEASES_VARIABLE, raising=False)
     with cores.lease():
         pass
+
+
+@pytest.mark.parametrize(("command", "jobs", "leased"), [
+    ("reach-curve", None, False),  # its workers lease per task: the stage's own process holds none
+    ("reach-curve", 1, True),  # its tasks run in its own process, under its lease
+    ("babble", None, True),  # no workers: the stage's compute holds one
+])
+def test_a_stage_with_workers_holds_no_lease_of_its_own(one_lease, ci_config, monkeypatch, tmp_path, command,
+                                                       jobs, leased):
+    from jattn import execution, registry
+
+    item = registry.stage(command)
+    held = []
+
+    class Module:
+        @staticmethod
+        def run(config, progress=None, **keywords):
+            held.append(cores._held)
+            raise RuntimeError("stop before the artifact")
+
+    monkeypatch.setattr(type(item), "load", lambda self: Module)
+    monkeypatch.setattr(execution, "load_inputs", lambda *args: {})
+    with pytest.raises(RuntimeError, match="stop before"):
+        execution.run_stage(item, ci_config, tmp_path, {} if jobs is None else {"jobs": jobs})
+    assert held == [1 if leased else 0]
