@@ -10,16 +10,16 @@ note: each target in a fresh clone, in the order given to one run of this script
   and installing jattn
 targets:
   all:
-    wall_s: 798.2
-    reference_s: 3.17
-    in_references: 251.8
+    wall_s: 435.1
+    reference_s: 3.16
+    in_references: 137.7
     exit_code: 0
     installs: true
-    largest_process_mb: 509
+    largest_process_mb: 540
     venv_mb: 1135
-    commit: 30d2285f40bfb1e9ddf80ada7f64ac18c31d7146
+    commit: 87c440ba69c3eb32f4864ec0713da8f46ee9f2f6
     dirty: false
-    created_utc: '2026-12-20T00:57:14Z'
+    created_utc: '2026-12-20T01:22:20Z'
   active:
     wall_s: 552.2
     exit_code: 0
@@ -28,13 +28,13 @@ targets:
     dirty: false
     created_utc: '2026-12-18T04:02:01Z'
   test:
-    wall_s: 142.6
-    reference_s: 3.26
-    in_references: 43.7
-    exit_code: 0
+    wall_s: 185.1
+    reference_s: 3.45
+    in_references: 53.7
+    exit_code: 2
     installs: false
-    largest_process_mb: 631
+    largest_process_mb: 621
     venv_mb: 1135
-    commit: 30d2285f40bfb1e9ddf80ada7f64ac18c31d7146
+    commit: 87c440ba69c3eb32f4864ec0713da8f46ee9f2f6
     dirty: false
-    created_utc: '2026-12-20T00:59:44Z'
+    created_utc: '2026-12-20T01:25:33Z'
