@@ -28,13 +28,13 @@ targets:
     dirty: false
     created_utc: '2026-12-18T04:02:01Z'
   test:
-    wall_s: 185.1
-    reference_s: 3.45
-    in_references: 53.7
-    exit_code: 2
-    installs: false
-    largest_process_mb: 621
+    wall_s: 226.2
+    reference_s: 4.29
+    in_references: 52.7
+    exit_code: 0
+    installs: true
+    largest_process_mb: 651
     venv_mb: 1135
-    commit: 87c440ba69c3eb32f4864ec0713da8f46ee9f2f6
+    commit: 279bf67c66f82491d3a50c156049289780cf3290
     dirty: false
-    created_utc: '2026-12-20T01:25:33Z'
+    created_utc: '2026-12-20T01:48:21Z'
