@@ -32,10 +32,13 @@ def load_inputs(item: Stage, config: Config, run_dir: Path) -> dict[str, Artifac
 
 def draw_figures(item: Stage, config: Config, run_dir: Path, artifacts: dict[str, Artifact],
          say: Callable[[str], None]) -> None:
-    """Draw the stage's figures from its (loaded) artifacts."""
-    for figure in item.figures:
-        for path in resolve(figure.draw)(config, artifacts, run_dir):
-            say(f"wrote {path}")
+    """Draw the stage's figures from its (loaded) artifacts, under a core lease: drawing is compute
+    too, and a stage's workers' cores are kept for it a moment (``core/cores``), not taken by a
+    stage beside it for the length of one of its tasks."""
+    with lease():
+        for figure in item.figures:
+            for path in resolve(figure.draw)(config, artifacts, run_dir):
+                say(f"wrote {path}")
 
 
 @contextmanager

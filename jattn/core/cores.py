@@ -32,7 +32,7 @@ LEASES_VARIABLE = "JATTN_CORE_LEASES"
 # (the Makefile's rules off the critical path: reach-curve, compare-learners).
 PRIORITY_VARIABLE = "JATTN_CORE_PRIORITY"
 POLL_S = 0.02  # how often a waiting unit looks for a free lease (units last seconds)
-KEEP_S = 5.0  # a core a first unit left stays free this long for the next (make starts it in ~2 s)
+KEEP_S = 5.0  # a core a first unit left stays free this long for the next (seen 1-4 s later)
 
 _held = 0  # this process's nesting depth of leases
 
@@ -94,7 +94,7 @@ def _acquire(folder: Path) -> int:
 
 def _kept_for_the_next(slot: Path) -> bool:
     """Whether a unit that goes first left this core a moment ago: it stays free for the next stage
-    of its chain (make starts it within a second or two), which a long unit of later priority
+    of its chain (make starts it, and it loads its inputs, within seconds), which a long unit of later priority
     would otherwise hold for all of its length."""
     try:
         return time.time() - slot.stat().st_mtime < KEEP_S

@@ -19,7 +19,9 @@ MIN_SATURATION = 128  # 0-255: the table (~45) and Nico's body (~5) stay below
 MIN_VALUE = 40  # 0-255: very dark pixels have unreliable hue
 MIN_AREA_PX = 3  # smaller components are noise, not objects
 # How far a surface's own hue and saturation may lie outside a mask and its pixels still fall
-# in it (``may_show_as``): 8-bit rounding moves a dark pixel's hue by a few units.
+# in it (``may_show_as``). 8-bit shading of the scene's toy, marker and hand colours, at every
+# value the mask admits (>= MIN_VALUE), moves hue by at most 1 unit and lowers saturation by at
+# most 4 (measured over 400 shades each); the slack is four and eight times that.
 HUE_SLACK = 4
 SATURATION_SLACK = 32
 
@@ -49,7 +51,7 @@ def hue_of(rgb: tuple[float, ...]) -> float:
 def may_show_as(rgb: tuple[float, ...], hue: float) -> bool:
     """Whether a surface of colour ``rgb`` (components in [0, 1]) can have pixels in ``hue``'s
     mask (``colour_mask``). Ambient and diffuse light scale a colour's three channels alike,
-    which keeps its hue and saturation; the slack covers 8-bit rounding in dark pixels."""
+    which keeps its hue and saturation; the slack covers 8-bit rounding (``HUE_SLACK``)."""
     pixel = np.array([[np.clip(np.asarray(rgb) * 255.0, 0, 255)]], dtype=np.uint8)
     own_hue, saturation, _ = (float(c) for c in cv2.cvtColor(pixel, cv2.COLOR_RGB2HSV)[0, 0])
     gap = abs(own_hue - hue) % 180

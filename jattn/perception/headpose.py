@@ -32,7 +32,7 @@ MIN_MARKER_AREA_RATIO = 0.8
 MIN_MARKERS = 4
 
 _MODEL_H = np.array([offset for offset, _ in MARKERS_H.values()], dtype=np.float64)
-_HUES = [hue_of(rgb) for _, rgb in MARKERS_H.values()]
+MARKER_HUES = [hue_of(rgb) for _, rgb in MARKERS_H.values()]  # the headset's five colours, in MARKERS_H order
 
 
 @dataclass(frozen=True)
@@ -62,7 +62,7 @@ def estimate_head_pose(image_rgb: np.ndarray, camera: PinholeCamera, distance_m:
     rho = float(np.arcsin(MARKER_RADIUS_M / distance_m))
     focal = float(np.sqrt(camera.K[0, 0] * camera.K[1, 1]))
     whole_area_px = np.pi * (focal * np.tan(rho)) ** 2 * RENDERED_SPHERE_AREA_FACTOR
-    for index, spots in enumerate(find_spots(to_hsv(image_rgb), _HUES)):
+    for index, spots in enumerate(find_spots(to_hsv(image_rgb), MARKER_HUES)):
         if len(spots) > 1:
             return HeadPose(None, "marker ambiguous")
         if not spots or spots[0].area_px < MIN_MARKER_AREA_RATIO * whole_area_px:
@@ -97,5 +97,5 @@ def find_headset(image_rgb: np.ndarray) -> np.ndarray | None:
     """Where the headset is in a whole image: the mean pixel (u, v) of its markers, if at least
     ``MIN_MARKERS`` of the five colours show as exactly one blob each (nothing else in the
     world has their colours: ``core/headset.py``), else None."""
-    centres = [spots[0].centroid_uv for spots in find_spots(to_hsv(image_rgb), _HUES) if len(spots) == 1]
+    centres = [spots[0].centroid_uv for spots in find_spots(to_hsv(image_rgb), MARKER_HUES) if len(spots) == 1]
     return np.mean(centres, axis=0) if len(centres) >= MIN_MARKERS else None

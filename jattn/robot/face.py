@@ -15,20 +15,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jattn.core.headset import MARKERS_H
-from jattn.perception.blobs import hue_of, may_show_as
+from jattn.perception.blobs import may_show_as
 from jattn.perception.camera import PinholeCamera
-from jattn.perception.headpose import WINDOW_PX, HeadPose, estimate_head_pose, find_headset
+from jattn.perception.headpose import MARKER_HUES, WINDOW_PX, HeadPose, estimate_head_pose, find_headset
 from jattn.perception.stereo import triangulate
 from jattn.world.scene import Scene
 
 EYES = ("left", "right")
 MAX_STEREO_ERROR_PX = 3.0  # a left/right match worse than this is not the same headset
-_MARKER_HUES = [hue_of(rgb) for _, rgb in MARKERS_H.values()]
 
 
 def _shows_a_marker(rgb: tuple[float, ...]) -> bool:
-    return any(may_show_as(rgb, hue) for hue in _MARKER_HUES)
+    return any(may_show_as(rgb, hue) for hue in MARKER_HUES)
 
 
 @dataclass

@@ -77,9 +77,6 @@ class Shapes:
             if shape.link >= 0 and shape.link not in self._links.setdefault(shape.body, []):
                 self._links[shape.body].append(shape.link)
 
-    def __len__(self) -> int:
-        return len(self.shapes)
-
     def corners_world(self) -> np.ndarray:
         """The boxes' corners (S, 8, 3) as the shapes are posed now (world frame)."""
         p, client = self._p, self._client

@@ -8,7 +8,7 @@ import pytest
 
 from jattn.core.headset import MARKERS_H
 from jattn.perception.blobs import MIN_AREA_PX, colour_mask, find_spots, to_hsv
-from jattn.perception.headpose import _HUES, WINDOW_PX
+from jattn.perception.headpose import MARKER_HUES, WINDOW_PX
 from jattn.perception.locate import ball_centre_pixels
 from jattn.robot.gaze import look_at
 from jattn.world.nico.model import Gaze
@@ -39,8 +39,8 @@ def _plain_blobs(hsv: np.ndarray, hue: float) -> list[tuple[float, float, float,
 
 def _assert_same_blobs(image_rgb: np.ndarray) -> None:
     hsv = to_hsv(image_rgb)
-    spots = find_spots(hsv, _HUES)
-    for hue, per_colour in zip(_HUES, spots, strict=True):
+    spots = find_spots(hsv, MARKER_HUES)
+    for hue, per_colour in zip(MARKER_HUES, spots, strict=True):
         areas = [spot.area_px for spot in per_colour]
         assert areas == sorted(areas, reverse=True)  # largest first
         ours = sorted((spot.area_px, *spot.centroid_uv, spot.touches_border) for spot in per_colour)
