@@ -10,16 +10,16 @@ note: each target in a fresh clone, in the order given to one run of this script
   and installing jattn
 targets:
   all:
-    wall_s: 435.1
-    reference_s: 3.16
-    in_references: 137.7
+    wall_s: 482.7
+    reference_s: 4.09
+    in_references: 118.0
     exit_code: 0
     installs: true
-    largest_process_mb: 540
+    largest_process_mb: 506
     venv_mb: 1135
-    commit: 87c440ba69c3eb32f4864ec0713da8f46ee9f2f6
+    commit: 95d9b660f7325e6a98ce4aec599b05cbbec19bea
     dirty: false
-    created_utc: '2026-12-20T01:22:20Z'
+    created_utc: '2026-12-20T02:13:37Z'
   active:
     wall_s: 552.2
     exit_code: 0
