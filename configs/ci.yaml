@@ -61,7 +61,8 @@ learners:
 
 tuning:
   seeds: [1000]
-  candidates_per_dimension: 1
+  candidates_per_round: 1
+  rounds: 2
 
 active:
   seeds: [0]

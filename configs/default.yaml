@@ -2,6 +2,10 @@
 # Units: SI (m, rad, s) unless a key says _deg / _px. Robot frame (docs/design.md §3): origin at the
 # left camera, X toward the right camera, Y down, Z forward toward the caregiver.
 
+# The learners' tuned constants (the tuned: section): written by `make tune-learners`, never by
+# hand.
+extends: learners_tuned.yaml
+
 run:
   name: default
   seed: 7
@@ -309,19 +313,21 @@ learners:
   reinforcement_session_steps: 3000  # 5 min with one caregiver, then the next
   reinforcement_pause_s: 1.0         # she looks at Nico this long between gaze events
   reinforcement_algorithm: sarsa
-  # Overrides of the learners' own parameters (learning/active.py, passive.py and
-  # reinforcement.py give each default and whether it is from the source): the winners of
-  # `make tune-learners` (runs/default/learners_tuning.yaml), only parameters no source gives.
-  # Search of 2026-12-17 (seeds 1000-1001, 17 / 33 / 33 candidates): passive's
-  # rate_decay_updates won at its range's top end (flagged): its range is too narrow.
-  active: {spread_scale: 3.22, goal_scale: 2.64}
-  passive: {learning_rate: 0.402, rate_decay_updates: 263000, capture_deg: 28.3, gate_midpoint_events: 16100}
-  reinforcement: {learning_rate: 0.0137, rate_decay_visits: 61.4, temperature: 0.158, discount: 0.459}
+  # Overrides of the learners' own parameters, key by key (learning/active.py, passive.py,
+  # reinforcement.py and bandit.py give each default and whether it is from the source), over
+  # the tuning's winners (tuned: below, from configs/learners_tuned.yaml). None here: the race
+  # runs with what the search found.
+  active: {}
+  passive: {}
+  reinforcement: {}
+  bandit: {}
 
 tuning:
-  # tune-learners: the same Sobol search for every learner (jattn/stages/tune_learners.py).
-  seeds: [1000, 1001]        # never among learners.seeds (refused); their own people
-  candidates_per_dimension: 8   # after the module's defaults, rounded up to a power of two
+  # tune-learners: the same search for every learner (jattn/race/tuning.py): the module's
+  # defaults, then rounds of Sobol candidates, each later round around the best so far.
+  seeds: [1000, 1001, 1002, 1003]   # never among learners.seeds (refused); their own people
+  candidates_per_round: 32          # per learner, the same for all
+  rounds: 2
 
 render:
   # The caregiver's side of the table, above and to Nico's right (the viewpoint of Fig. 2).

@@ -86,9 +86,11 @@ EVALUATION = Kind(
      Upstream(BABBLE, to_run=False, required=False)))
 # The learners' worlds: every section that makes Nico, her people and their tracking.
 _LEARNER_WORLD = ("run", "world", "point", "caregiver", "collect", "rbfn")
-LEARNERS_TUNING = Kind("learners_tuning", 2, "tune-learners", (*_LEARNER_WORLD, "babble", "learners", "tuning"),
+# 3: rounds, both settings, every learner the same trials.
+LEARNERS_TUNING = Kind("learners_tuning", 3, "tune-learners", (*_LEARNER_WORLD, "babble", "learners", "tuning"),
                        (Upstream(REACH_MODEL),))
-LEARNERS = Kind("learners", 2, "compare-learners", (*_LEARNER_WORLD, "babble", "learners"),
+# 3: the bandit; crossings as censored data (Kaplan-Meier), the tuning's winners (``tuned``).
+LEARNERS = Kind("learners", 3, "compare-learners", (*_LEARNER_WORLD, "babble", "learners", "tuned"),
                 (Upstream(REACH_MODEL),))
 # 2: crossings of fixed levels per seed, point_s.
 ACTIVE = Kind("active", 2, "active", (*_LEARNER_WORLD, "active"), (Upstream(REACH_MODEL),))

@@ -19,6 +19,7 @@ from jattn.config.attention import (
     EvaluateConfig,
     LearnersConfig,
     RbfnConfig,
+    TunedConfig,
     TuningConfig,
 )
 from jattn.config.caregiver import CaregiverConfig, PopulationConfig, SubjectConfig
@@ -50,6 +51,7 @@ __all__ = [
     "ActiveConfig", "BabbleConfig", "BabbleRangesConfig", "CameraConfig", "CaregiverConfig", "ChoiceConfig",
     "CollectConfig", "Config", "ControllerConfig", "CurveConfig", "EvaluateConfig", "ForwardModelConfig",
     "GazeConfig", "HandMarkerConfig", "LearnersConfig", "PointConfig", "PopulationConfig", "RbfnConfig",
-    "RenderConfig", "RunConfig", "SubjectConfig", "TableConfig", "ToyConfig", "TuningConfig", "WorldConfig",
+    "RenderConfig", "RunConfig", "SubjectConfig", "TableConfig", "ToyConfig", "TunedConfig", "TuningConfig",
+    "WorldConfig",
     "bounded", "check_together", "load_config",
 ]

@@ -119,21 +119,37 @@ class LearnersConfig:
     reinforcement_session_steps: int = bounded(ge=1, default=3000)
     reinforcement_pause_s: float = bounded(ge=0, lt=60, default=1.0)
     reinforcement_algorithm: Literal["sarsa", "q_learning"] = "sarsa"
-    # Overrides of learning/active.ActiveParameters, learning/passive.PassiveParameters and
-    # learning/reinforcement.ReinforcementParameters.
+    # Overrides of learning/active.ActiveParameters, learning/passive.PassiveParameters,
+    # learning/reinforcement.ReinforcementParameters and learning/bandit.BanditParameters.
     active: dict[str, float] = field(default_factory=dict)
     passive: dict[str, float] = field(default_factory=dict)
     reinforcement: dict[str, float] = field(default_factory=dict)
+    bandit: dict[str, float] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
 class TuningConfig:
     """``tune-learners``: the same search for every learner's unsourced parameters."""
 
-    seeds: tuple[int, ...] = bounded(ge=0, min_length=1, default=(1000, 1001))
-    # A scrambled Sobol design of at least this many candidates per tuned dimension (rounded
-    # up to a power of two), after the module's defaults.
-    candidates_per_dimension: int = bounded(ge=1, le=1000, default=8)
+    seeds: tuple[int, ...] = bounded(ge=0, min_length=1, default=(1000, 1001, 1002, 1003))
+    # Every learner: this many candidates per round (a scrambled Sobol design; a power of two keeps
+    # it balanced), the module's defaults before the first round; each round after the first
+    # searches ranges moved to the best so far (race/tuning).
+    candidates_per_round: int = bounded(ge=1, le=4096, default=32)
+    rounds: int = bounded(ge=1, le=10, default=2)
+
+
+@dataclass(frozen=True)
+class TunedConfig:
+    """The winners of a ``tune-learners`` run, as ``python -m jattn.make.tuned`` writes them
+    (``configs/learners_tuned.yaml``): ``learners.<name>`` overrides them key by key."""
+
+    tuning: str = ""  # the tuning artifact's npz digest ("" if none)
+    world: str = ""  # race/tuning.world_digest of the config it ran on
+    active: dict[str, float] = field(default_factory=dict)
+    passive: dict[str, float] = field(default_factory=dict)
+    reinforcement: dict[str, float] = field(default_factory=dict)
+    bandit: dict[str, float] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)

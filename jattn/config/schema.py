@@ -14,6 +14,7 @@ from jattn.config.attention import (
     EvaluateConfig,
     LearnersConfig,
     RbfnConfig,
+    TunedConfig,
     TuningConfig,
 )
 from jattn.config.caregiver import CaregiverConfig
@@ -37,6 +38,7 @@ class Config:
     evaluate: EvaluateConfig = field(default_factory=EvaluateConfig)
     learners: LearnersConfig = field(default_factory=LearnersConfig)
     tuning: TuningConfig = field(default_factory=TuningConfig)
+    tuned: TunedConfig = field(default_factory=TunedConfig)
     active: ActiveConfig = field(default_factory=ActiveConfig)
     render: RenderConfig = field(default_factory=RenderConfig)
 

@@ -89,6 +89,11 @@ class RaceStreams(_Streams):
         name = f"rl-{setting}-{first}/session-{session}"
         return self._named(name), self._named(f"{name}/tracker")
 
+    def her_choices(self) -> tuple[np.random.Generator, np.random.Generator]:
+        """The 2x2 control's labels where she chose the toy: (her toys and responses, the
+        tracker's noise)."""
+        return self._named("control-labels"), self._named("control-labels/tracker")
+
     def control_rbfn(self) -> np.random.Generator:
         """The 2x2 control's RBFN on gaze-following labels: its cross-validation."""
         return self._named("control-rbfn-gazefollowing")

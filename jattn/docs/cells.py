@@ -50,6 +50,22 @@ def pair(s: Sources, artifact: str, keys: tuple[str, ...], digits: int = 2, unit
     return " / ".join(num(s.metric(artifact, key), digits) for key in keys) + unit
 
 
+def factor(record: dict | None) -> str:
+    """A factor of the learners' race: the ratio of medians [95% bootstrap], "at least" where
+    censored, and the seeds that reached the level (baseline, active)."""
+    if record is None:
+        return "`make fig8`"
+    if record.get("factor") is None:
+        return f"n/a (the active learner reached it on {record['seeds_reached_active']}/{record['seeds']})"
+    shown = (lambda v: f"{v:,.0f}") if record["factor"] >= 100 else (lambda v: f"{v:.1f}")
+    cell = ("at least " if record["at_least"] else "") + shown(record["factor"])
+    if record.get("interval"):
+        cell += f" [at least {shown(record['low'])}]" if record["one_sided"] else (
+            f" [{shown(record['low'])}, {shown(record['high'])}]")
+    return (f"{cell} ({record['seeds_reached_baseline']}/{record['seeds']} and "
+            f"{record['seeds_reached_active']}/{record['seeds']} seeds reached it)")
+
+
 def run_seed(s: Sources) -> str:
     return str((s.headers.get("evaluation") or {}).get("seed", "?"))
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import re
 
-from jattn.docs.cells import ci, minutes, num, over_seeds, pct, run_seed, sweep_seeds
+from jattn.docs.cells import ci, factor, minutes, num, over_seeds, pct, run_seed, sweep_seeds
 from jattn.docs.sources import Sources
 from jattn.figures.report import load_paper
 
@@ -32,7 +32,7 @@ TARGETS = (
     ),
     (
         "tune-learners",
-        "the same parameter search for every learner (`learners_tuning.*`)",
+        "the same search for every learner (`learners_tuning.*`, `configs/learners_tuned.yaml`)",
         False,
         ("stage", "learners_tuning"),
     ),
@@ -102,6 +102,32 @@ def results_block(s: Sources) -> str:
         "|---|---|---|---|",
     ]
     lines += [f"| {' | '.join(row)} |" for row in rows]
+    return "\n".join(lines) + "\n\n" + fig8_block(s)
+
+
+# Fig. 8's headline: each baseline's experience over the active learner's, at the level the
+# active learner's median reaches in each setting (same: 80%, mixed: 70%).
+FIG8_LEVELS = (("same", 80), ("mixed", 70))
+FIG8_BASELINES = (("passive", "passive (Nagai et al.)"), ("rl", "reinforcement (Triesch et al.)"),
+                  ("bandit", "contextual bandit (LinUCB)"))
+
+
+def fig8_block(s: Sources) -> str:
+    """Fig. 8's factors, in her gaze events and in the paper's units, over the race's own seeds."""
+    seeds = s.metric("learners", "seeds")
+    lines = [f"Fig. 8: how many times the active learner's experience each baseline needs for the same "
+             f"accuracy (ratio of Kaplan-Meier medians over the race's {seeds or '?'} seeds, each its own "
+             "people; 95% bootstrap interval; \"at least\" where the baseline's median is beyond its "
+             "budget). The paper: \"a factor of at least 50\", in its units (the literature's samples or "
+             "time steps over its 220, babbling included); like units count her gaze events for every "
+             "learner ([docs/learners.md](docs/learners.md), *Units*).", "",
+             "| baseline, setting, level | paper | in her gaze events | in the paper's units |",
+             "|---|---|---|---|"]
+    for setting, level in FIG8_LEVELS:
+        for key, name in FIG8_BASELINES:
+            lines.append(f"| {name}, {setting}, {level}% | at least 50 | "
+                         f"{factor(s.metric('learners', f'factor_events_{level}_{key}_{setting}'))} | "
+                         f"{factor(s.metric('learners', f'factor_paper_{level}_{key}_{setting}'))} |")
     return "\n".join(lines) + "\n"
 
 

@@ -50,13 +50,37 @@ class Episode:
     peak_speed_deg_s: float
 
     def pose_at(self, when_s: float) -> np.ndarray:
-        """The tracked pose at the frame nearest ``when_s`` (the nearest tracked frame within 0.2 s)."""
-        frame = int(round(when_s / FRAME_S))
-        for offset in (0, 1, -1, 2, -2):
-            k = frame + offset
-            if 0 <= k < len(self.tracked) and np.all(np.isfinite(self.tracked[k])):
-                return self.tracked[k]
-        return np.full(3, np.nan)
+        """The tracked pose at the frame nearest ``when_s`` (``tracked_pose_at``)."""
+        return tracked_pose_at(self.tracked, when_s)
+
+
+def tracked_pose_at(tracked: np.ndarray, when_s: float) -> np.ndarray:
+    """The tracked pose (T, 3 at 10 Hz) at the frame nearest ``when_s``: the nearest tracked frame
+    within 0.2 s, NaN if none -- how Nico reads her head pose a delay after the arm stops."""
+    frame = int(round(when_s / FRAME_S))
+    for offset in (0, 1, -1, 2, -2):
+        k = frame + offset
+        if 0 <= k < len(tracked) and np.all(np.isfinite(tracked[k])):
+            return tracked[k]
+    return np.full(3, np.nan)
+
+
+def her_choice_after(episode: Episode, audience: Audience, table: Table, settings: CollectConfig,
+                     caregiver: CaregiverConfig, rng: np.random.Generator, tracker: TrackerModel,
+                     noise: np.random.Generator) -> tuple[int, np.ndarray, np.ndarray]:
+    """The 2x2 control's gaze-following label beside Nico's point ``episode``: the same episode's
+    timeline, caregiver, tracker and extraction (her head pose ``settings.extraction_delay_s``
+    after the arm stops), but she looks at a toy *she* chose (uniform, from ``rng``), and the
+    label is where Nico's survey put it. Who chose the toy is all that differs (tests). Returns
+    (her toy, the pose Nico reads, the label's position); statistical tracking, from ``noise``."""
+    toy = int(rng.integers(len(table.perceived_m)))
+    truth = behaviour.episode(caregiver, audience.subject, audience.head_m, audience.eyes_m, table.true_m[toy],
+                              toy, episode.start_s, episode.complete_s, episode.times_s[-1], rng)
+    tracked = np.full_like(truth.directions, np.nan)
+    watching = truth.times_s >= settings.look_at_toy_s
+    tracked[watching] = tracker.observe(truth.directions[watching], noise)
+    pose = tracked_pose_at(tracked, episode.complete_s + settings.extraction_delay_s)
+    return toy, pose, table.perceived_m[toy]
 
 
 class Watcher(Protocol):

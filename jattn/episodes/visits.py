@@ -18,25 +18,31 @@ from jattn.core.timing import FRAME_S
 from jattn.episodes.audience import Audience, Table, engage
 from jattn.episodes.calibration import calibrate
 from jattn.episodes.people import People
-from jattn.episodes.robot_led import point_for
+from jattn.episodes.robot_led import her_choice_after, point_for
 from jattn.episodes.stillness import watch_still
 from jattn.perception.tracker_model import TrackerModel
 from jattn.robot.robot import Arm, Robot
 from jattn.world import subjects as behaviour
 from jattn.world.scene import Scene
 
+Sample = tuple[int, np.ndarray, np.ndarray]  # (whom, her perceived head pose, the label's position)
+
 
 def calibrate_people(config: Config, subjects: list[SubjectConfig], noise: np.random.Generator,
                      reach_model: dict[str, np.ndarray], points: int, rng: np.random.Generator,
-                     camera_seed: tuple[int, str]
-                     ) -> tuple[People, list[tuple[int, np.ndarray, np.ndarray]], float]:
+                     camera_seed: tuple[int, str],
+                     her_choices: tuple[np.random.Generator, np.random.Generator] | None = None
+                     ) -> tuple[People, list[Sample], float, list[Sample]]:
     """Render the survey and each caregiver's tracker calibration (the only rendering), and
     point ``points`` times for them (the active learner's samples: statistical tracking, the
     subjects in turn): the people; the (subject, head pose, recorded toy position) samples in
-    the order of turns; and the mean length of one point episode (s), as the scene's clock
-    counts it."""
+    the order of turns; the mean length of one point episode (s), as the scene's clock counts
+    it; and, with ``her_choices`` (her toys and responses, the tracker's noise: streams of their
+    own, so Nico's points do not change), beside each point the 2x2 control's label where she
+    chose the toy (``robot_led.her_choice_after``), in the same order."""
     each = -(-points // len(subjects))
     samples: list[tuple[int, int, np.ndarray, np.ndarray]] = []
+    chosen: list[tuple[int, int, np.ndarray, np.ndarray]] = []
     lengths_s: list[float] = []
 
     def point(robot: Robot, audience: Audience, table: Table, tracker: TrackerModel) -> None:
@@ -47,11 +53,20 @@ def calibrate_people(config: Config, subjects: list[SubjectConfig], noise: np.ra
             pose = episode.pose_at(episode.complete_s + config.collect.extraction_delay_s)
             samples.append((turn * len(subjects) + index, index, pose, episode.toy_position_m))
             lengths_s.append(len(episode.times_s) * FRAME_S)
+            if her_choices is not None:
+                toys_rng, tracker_noise = her_choices
+                _, her_pose, label_m = her_choice_after(episode, audience, table, config.collect,
+                                                        config.caregiver, toys_rng, tracker, tracker_noise)
+                chosen.append((turn * len(subjects) + index, index, her_pose, label_m))
 
     people = visit_people(config, subjects, noise, reach_model, point, camera_seed)
-    samples.sort(key=lambda sample: sample[0])
     point_s = float(np.mean(lengths_s)) if lengths_s else float("nan")
-    return people, [(who, pose, toy_m) for _, who, pose, toy_m in samples[:points]], point_s
+    return (people, _in_turn(samples, points), point_s, _in_turn(chosen, points))
+
+
+def _in_turn(samples: list[tuple[int, int, np.ndarray, np.ndarray]], count: int) -> list[Sample]:
+    samples.sort(key=lambda sample: sample[0])
+    return [(who, pose, toy_m) for _, who, pose, toy_m in samples[:count]]
 
 
 def visit_people(config: Config, subjects: list[SubjectConfig], noise: np.random.Generator,

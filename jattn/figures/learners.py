@@ -1,4 +1,4 @@
-"""``figures/fig8.png``: accuracy against experience for the three learners, per setting (paper
+"""``figures/fig8.png``: accuracy against experience for every learner of the race, per setting (paper
 Fig. 8, measured), in her gaze events and in her time, the numbers the papers report kept as
 markers; ``figures/fig8_control.png``: the 2x2 control (data x learner)."""
 
@@ -22,7 +22,8 @@ from jattn.race.experience import experience, raced
 CURVES = {"active": ("tab:blue", "active: Nico points (the paper)"),
           "passive": ("tab:brown", "passive, toys placed anew (after Nagai et al.)"),
           "passive_fixed": ("tab:olive", "passive, toys where they are"),
-          "rl": ("tab:green", "reinforcement (after Triesch et al.)")}
+          "rl": ("tab:green", "reinforcement (after Triesch et al.)"),
+          "bandit": ("tab:red", "contextual bandit (LinUCB)")}
 SETTING_TITLES = {"same": "same-subject (one learner per caregiver)", "mixed": "mixed (one learner of all)"}
 CONTROL_STYLE = {"rbfn_pointing": ("tab:blue", "-", "RBFN on Nico's points (the active learner)"),
                  "network_pointing": ("tab:purple", "-", "passive's network on Nico's points"),

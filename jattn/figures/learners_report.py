@@ -12,7 +12,8 @@ from jattn.race.learner import EVENTS, FRAMES, POINTS
 NAMES = {"active": "active: Nico points (the paper)",
          "passive": "passive, toys placed anew (after Nagai et al. 2003)",
          "passive_fixed": "passive, toys where they are",
-         "rl": "reinforcement (after Triesch et al. 2006)"}
+         "rl": "reinforcement (after Triesch et al. 2006)",
+         "bandit": "contextual bandit (LinUCB, Li et al. 2010)"}
 UNITS = {POINTS: "points", EVENTS: "events", FRAMES: "steps"}  # what a learner's checkpoints count
 SETTINGS = (("same", "Same-subject (one learner per caregiver, her experience alone; the paper's Fig. 8)"),
             ("mixed", "Mixed (one learner of all caregivers, in turn)"))
@@ -32,6 +33,9 @@ RECEIVES = {
     "rl": ("her tracked head pose every 10 Hz frame while Nico looks at her, what is at its fovea (through "
            "the reward); its grid spans the directions from her face to the toys as Nico perceived them",
            "SARSA with softmax, a step decaying with each pair's visits"),
+    "bandit": ("the same as the reinforcement learner, frame for frame (the same sessions, grid and reward)",
+               "disjoint LinUCB over the pose cells: per (cell, arm) its mean reward and an upper confidence "
+               "bound; looks back at her after a toy"),
 }
 
 
@@ -40,24 +44,39 @@ def _interval(record: dict, scale: float = 1.0, digits: int = 0) -> str:
     return interval(record, scale=scale, digits=digits, thousands=True, missing="n/a")
 
 
+def _number(value: float, digits: int = 0) -> str:
+    return f"{value:,.{digits}f}"
+
+
 def _reached(record: dict, unit: str, scale: float = 1.0) -> str:
-    """Where the seeds' curves reach a level: geometric mean [95%] over those that did."""
-    if not record["seeds_reached"]:
-        return f"not within {scale * record['budget']:,.0f} {unit} (0/{record['seeds']})"
-    return f"{_interval(record, scale)} ({record['seeds_reached']}/{record['seeds']})"
+    """Where the seeds' curves reach a level: the Kaplan-Meier median [95%], seeds reached."""
+    count = f"({record['seeds_reached']}/{record['seeds']})"
+    if record["median"] is None:
+        return f"more than {_number(scale * record['budget'])} {unit} {count}"
+    text = _number(scale * record["median"])
+    if record["interval"]:
+        high = "beyond the budget" if record["high"] is None else _number(scale * record["high"])
+        low = "-" if record["low"] is None else _number(scale * record["low"])
+        text += f" [{low}, {high}]"
+    return f"{text} {count}"
 
 
 def _factor(record: dict) -> str:
-    if record["mean"] is None:
-        return f"n/a (the active learner reached it on 0/{record['seeds']})"
-    more = "more than " if record["more_than"] else ""
-    digits = 1 if record["mean"] < 100 else 0
-    return (f"{more}{_interval(record, digits=digits)} ({record['seeds_reached']}/{record['seeds']} both, "
-            f"{record['active_seeds_reached']} active)")
+    if record["factor"] is None:
+        reached = f"{record['seeds_reached_active']}/{record['seeds']}"
+        return f"n/a (the active learner's median beyond its budget; {reached})"
+    digits = 1 if record["factor"] < 100 else 0
+    text = ("at least " if record["at_least"] else "") + _number(record["factor"], digits)
+    if record["interval"]:
+        text += (f" [at least {_number(record['low'], digits)}]" if record["one_sided"] else
+                 f" [{_number(record['low'], digits)}, {_number(record['high'], digits)}]")
+    return f"{text} ({record['seeds_reached_baseline']}/{record['seeds']} baseline, " \
+           f"{record['seeds_reached_active']}/{record['seeds']} active)"
 
 
 def section(learners: dict | None, tuning: dict | None, paper: dict) -> str:
-    lines = ["## Fig. 8 measured: the active, the passive and the reinforcement learner", ""]
+    lines = ["## Fig. 8 measured: the active learner against the passive, the reinforcement and the bandit "
+             "learner", ""]
     if learners is None:
         return "\n".join(lines + ["Not measured in this run: `make fig8` measures it."])
     m = learners["metrics"]
@@ -67,8 +86,10 @@ def section(learners: dict | None, tuning: dict | None, paper: dict) -> str:
               "so over people. The same held-out caregiver-led trials for every learner and checkpoint; "
               f"chance {100 * m['chance']:.1f}%. Experience in her gaze events (a point is one) and in her "
               f"time (a point {m['point_s_mean']:.1f} s, a passive event {m['gaze_event_s_mean']:.1f} s, a "
-              "reinforcement step 0.1 s, each measured). Where a curve reaches a level: per seed, log-linear "
-              "between checkpoints; geometric mean and 95% interval over the seeds that reached it (k/n).", ""]
+              "reinforcement step 0.1 s, each measured). Where a curve reaches a level: per seed, on its "
+              "monotone (isotonic) fit, log-linear between checkpoints; over the seeds, the Kaplan-Meier "
+              "median and its 95% interval, a seed that never reached it counted as needing more than its "
+              "budget (k/n reached). No interval from fewer than 3 seeds.", ""]
     for setting, title in SETTINGS:
         lines += [f"**{title}.**", "",
                   "| learner | accuracy at its budget | "
@@ -85,17 +106,23 @@ def section(learners: dict | None, tuning: dict | None, paper: dict) -> str:
                          + f" | {100 * m[f'auc_{key}']:.1f}% |")
         lines.append("")
     lines += ["**The factor**: how many times the active learner's experience a baseline needs for the same "
-              "accuracy, per seed (geometric mean [95%], seeds where both reached it / where the active did). "
-              "\"More than\": a baseline did not reach it on some seed, and its budget stands in. "
-              "The paper says \"a factor of at least 50\" (sec. V, from the literature's numbers).", "",
-              "| setting | baseline | level | in her gaze events | in her time |", "|---|---|---|---|---|"]
+              "accuracy: the ratio of their Kaplan-Meier medians, 95% interval by bootstrap over seeds. "
+              "\"At least\": the baseline's median is beyond its budget, which stands in; its interval is "
+              "one-sided. In like units (her gaze events, her time) and in the paper's: the baseline's own "
+              "samples or time steps over Nico's points plus its babbling samples "
+              f"({m['babbling_samples']}), as the paper divides the literature's numbers by its 220 "
+              "(sec. V, Table I: \"a factor of at least 50\"). The two differ because a reinforcement step is "
+              "a tenth of a second, not a gaze event, and because babbling is not joint-attention experience.",
+              "", "| setting | baseline | level | in her gaze events | in her time | in the paper's units |",
+              "|---|---|---|---|---|---|"]
     baselines = [run.key for item, run in registry.runs() if run.baseline and item.name != registry.REFERENCE]
     for setting, _ in SETTINGS:
         for baseline in baselines:
             for level in levels:
                 lines.append(f"| {setting} | {baseline} | {level}% | "
                              f"{_factor(m[f'factor_events_{level}_{baseline}_{setting}'])} | "
-                             f"{_factor(m[f'factor_time_{level}_{baseline}_{setting}'])} |")
+                             f"{_factor(m[f'factor_time_{level}_{baseline}_{setting}'])} | "
+                             f"{_factor(m[f'factor_paper_{level}_{baseline}_{setting}'])} |")
     lines += ["", _control(m, levels), "", _receives(learners["config"], tuning), "", _tuning(learners, tuning)]
     return "\n".join(lines)
 
@@ -103,8 +130,9 @@ def section(learners: dict | None, tuning: dict | None, paper: dict) -> str:
 def _control(m: dict, levels: list[int]) -> str:
     rows = ["**Where the gain comes from** (`figures/fig8_control.png`, mixed): each learner on each kind of "
             "data, the first n samples, trained offline (the RBFN with its CV; the passive learner's network "
-            "to convergence). Gaze-following labels are the (her pose, the toy at Nico's fovea) pairs the "
-            "passive learner learns from, toys placed anew: early on, the toy its visual attention picked.", "",
+            "to convergence). Gaze-following labels differ from Nico's points only in who chose the toy: "
+            "beside each point, the same caregiver, timeline, tracker and 2 s extraction on the same layout, "
+            "as many, but she looks at a toy of her own choosing, labelled where Nico's survey put it.", "",
             f"| learner | data | accuracy at {m['budget_active_mixed']} samples | "
             + " | ".join(f"samples to {level}%" for level in levels) + " |",
             "|---|---|---|" + "---|" * len(levels)]
@@ -122,13 +150,14 @@ def _receives(config: dict, tuning: dict | None) -> str:
             "tuning objective |", "|---|---|---|---|---|---|"]
     for item in registry.LEARNERS:
         name, tuned, unit = item.artifact_key, item.name, UNITS[item.unit]
-        budget = (f"{settings[f'{tuned}_checkpoints'][-1]:,} {unit} mixed, "
-                  f"{settings[f'{tuned}_same_checkpoints'][-1]:,} per caregiver same")
-        if tuning is None or f"candidates_{tuned}" not in tuning["metrics"]:
+        counted = item.checkpoints_of or tuned
+        budget = (f"{settings[f'{counted}_checkpoints'][-1]:,} {unit} mixed, "
+                  f"{settings[f'{counted}_same_checkpoints'][-1]:,} per caregiver same")
+        if tuning is None or f"trials_{tuned}" not in tuning["metrics"]:
             candidates, objective = "not tuned in this run", "-"
         else:
             t = tuning["metrics"]
-            candidates = (f"{len(t[f'candidates_{tuned}'])} ({len(t[f'tuned_{tuned}'])} dimensions: "
+            candidates = (f"{t[f'trials_{tuned}']} ({len(t[f'tuned_{tuned}'])} constants: "
                           f"{', '.join(t[f'tuned_{tuned}'])})")
             objective = f"{t['objective']}, seeds {t['seeds']}"
         inputs, updates = RECEIVES.get(name, ("-", "-"))
@@ -137,27 +166,32 @@ def _receives(config: dict, tuning: dict | None) -> str:
 
 
 def _tuning(learners: dict, tuning: dict | None) -> str:
+    used = learners["metrics"].get("tuning", {})
+    if used.get("digest"):
+        world = ("it was tuned on this world." if used["world_matches"] else
+                 "**it was tuned on another world** (its digest differs).")
+        source = (f"The comparison ran with the winners of the tuning `{used['digest'][:12]}` "
+                  f"(`configs/learners_tuned.yaml`); {world}")
+    else:
+        source = "The comparison ran with the modules' defaults: no tuning's winners in its config."
     if tuning is None:
-        return ("**Tuning.** No `learners_tuning.yaml` in this run: the learners ran with the parameters of "
-                "the config (`jattn tune-learners` gives every learner the same search).")
+        return f"**Tuning.** {source} No `learners_tuning.yaml` in this run (`make tune-learners`)."
     t = tuning["metrics"]
-    used = learners["config"]["learners"]
-    rows = [f"**Tuning** (`jattn tune-learners`, a Sobol design of {t['candidates_per_dimension']} or more "
-            f"candidates per dimension after the module's defaults, on seeds {t['seeds']}: their own people, "
-            f"none reported above; {t['setting']} setting; objective: {t['objective']}). A winner within "
-            f"{100 * t['edge']:.0f}% of its range's end is flagged.", "",
-            "| learner | parameter | range | winner | on the edge |", "|---|---|---|---|---|"]
+    rows = [f"**Tuning** (`jattn tune-learners`: every learner the module's defaults, then {t['rounds']} "
+            f"rounds of {t['candidates_per_round']} Sobol candidates, each later round around the best so far; "
+            f"on seeds {t['seeds']}, their own people, none reported above; both settings; objective: "
+            f"{t['objective']}). "
+            f"{source} A winner within {100 * t['edge']:.0f}% of an end of the ground searched is flagged, "
+            "unless that end is a physical limit (its reason given).", "",
+            "| learner | constant | searched | winner | at an end |", "|---|---|---|---|---|"]
     tuned = [item.name for item in registry.LEARNERS if f"best_{item.name}" in t]
     for key in tuned:
-        best = t[f"best_{key}"]
-        for parameter, (scale, low, high) in t[f"tuned_{key}"].items():
-            winner = best.get(parameter, "module default")
-            edge = "**yes**" if parameter in t[f"best_on_edge_{key}"] else "no"
-            rows.append(f"| {key} | {parameter} | {low:g}-{high:g} ({scale}) | {winner} | {edge} |")
-    scores = "; ".join(f"{key} {100 * t[f'score_default_{key}']:.1f}% -> "
-                       f"{100 * t[f'score_best_{key}']:.1f}% (candidate {t[f'best_candidate_{key}']})"
-                       for key in tuned)
-    same = all(used[key] == t[f"best_{key}"] for key in tuned)
-    verdict = ("The comparison ran with the search's winners." if same else
-               "**The comparison's parameters differ from the search's winners** (`learners.*` in the config).")
-    return "\n".join(rows + ["", f"Objective, module defaults -> winner: {scores}. {verdict}"])
+        best, edges = t[f"best_{key}"], t[f"best_on_edge_{key}"]
+        for constant, bound in t[f"tuned_{key}"].items():
+            low, high = bound["searched"]
+            edge = {"flagged": "**flagged**"}.get(edges.get(constant, ""), edges.get(constant) or "no")
+            rows.append(f"| {key} | {constant} | {low:g}-{high:g} ({bound['scale']}) | "
+                        f"{best.get(constant, 'module default')} | {edge} |")
+    scores = "; ".join(f"{key} {100 * t[f'score_default_{key}']:.1f}% -> {100 * t[f'score_best_{key}']:.1f}% "
+                       f"(candidate {t[f'best_candidate_{key}']} of {t[f'trials_{key}']})" for key in tuned)
+    return "\n".join(rows + ["", f"Objective, module defaults -> winner: {scores}."])

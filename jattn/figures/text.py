@@ -16,9 +16,12 @@ def number(value: float, digits: int | None = None, thousands: bool = False) -> 
 def interval(summary: dict, *, scale: float = 1.0, digits: int | None = None, thousands: bool = False,
              unit: str = "", missing: str = "n/a") -> str:
     """``summary``'s ``mean`` [``low``, ``high``], each times ``scale`` and written as ``number``
-    does, ``unit`` after the mean (``5.3 min [4.1, 6.8]``); ``missing`` when the mean is None."""
+    does, ``unit`` after the mean (``5.3 min [4.1, 6.8]``); ``missing`` when the mean is None;
+    the mean alone when there is no interval (``low`` None: too few seeds for one)."""
     if summary["mean"] is None:
         return missing
+    if summary.get("low") is None:
+        return f"{number(scale * summary['mean'], digits, thousands)}{unit}"
     mean, low, high = (number(scale * summary[key], digits, thousands) for key in ("mean", "low", "high"))
     return f"{mean}{unit} [{low}, {high}]"
 

@@ -195,7 +195,7 @@ class Interaction:
             reward_total += reward
             state, action = next_state, next_action
         self.state, self.action = state, action
-        return _counters(steps, reward_total, at_her, at_interesting, shifts, followed)
+        return counters_of(steps, reward_total, at_her, at_interesting, shifts, followed)
 
     def _advance_planned(self, steps: int) -> dict:
         """``advance`` through ``reinforcement_kernel.run_frames``, a block of the stream's frames
@@ -228,10 +228,10 @@ class Interaction:
             done += ran
         habituation.levels[:] = levels.tolist()
         at_her, at_interesting, shifts, followed = counters.tolist()
-        return _counters(steps, reward_total, at_her, at_interesting, shifts, followed)
+        return counters_of(steps, reward_total, at_her, at_interesting, shifts, followed)
 
 
-def _counters(steps: int, reward_total: float, at_her: int, at_interesting: int, shifts: int,
+def counters_of(steps: int, reward_total: float, at_her: int, at_interesting: int, shifts: int,
               followed: int) -> dict:
     return {
         "steps": steps,

@@ -45,7 +45,7 @@ from typing import Literal
 
 import numpy as np
 
-from jattn.learning import reinforcement_kernel
+from jattn.learning.pose_grid import PoseGrid
 
 LOOKING_AT_HER = -1  # ``looking_at`` when Nico looks at the caregiver; 0..K-1 are the toys
 STAY, LOOK_AT_HER = 0, 1  # actions; toy k is action TOY_ACTION_OFFSET + k
@@ -100,16 +100,6 @@ class ReinforcementParameters:
             raise ValueError("need 0 <= p_valid <= 1 and dwell_time_steps >= 1")
 
 
-def yaw_pitch_deg(directions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Yaw and pitch (deg) of head-facing directions (N, 3) in the robot frame.
-
-    Her head faces Nico (-Z) when neutral: yaw is the turn towards +X (Nico's right),
-    pitch the tilt down (+Y) from the horizontal."""
-    directions = np.atleast_2d(directions)
-    x, y, z = directions[:, 0], directions[:, 1], directions[:, 2]
-    return np.degrees(np.arctan2(x, -z)), np.degrees(np.arctan2(y, np.hypot(x, z)))
-
-
 class GazeFollowingAgent:
     """Tabular SARSA / Q-learning over (what Nico sees) x (where it looks next).
 
@@ -128,14 +118,12 @@ class GazeFollowingAgent:
         self.parameters = parameters
         self.toy_directions = toy_directions
         self.toys = len(toy_directions)
-        yaw, pitch = yaw_pitch_deg(np.asarray(pose_range_directions, dtype=float))
-        margin = parameters.pose_margin_deg
-        self.yaw_range_deg = (float(yaw.min()) - margin, float(yaw.max()) + margin)
-        self.pitch_range_deg = (float(pitch.min()) - margin, float(pitch.max()) + margin)
-        self._yaw_bin_deg = (self.yaw_range_deg[1] - self.yaw_range_deg[0]) / parameters.yaw_bins
-        self._pitch_bin_deg = (self.pitch_range_deg[1] - self.pitch_range_deg[0]) / parameters.pitch_bins
-        grid = parameters.yaw_bins * parameters.pitch_bins
-        self.off_grid_state, self.lost_state = grid, grid + 1
+        self.grid = PoseGrid(parameters.yaw_bins, parameters.pitch_bins, parameters.pose_margin_deg,
+                             pose_range_directions)
+        self.yaw_range_deg, self.pitch_range_deg = self.grid.yaw_range_deg, self.grid.pitch_range_deg
+        self._yaw_bin_deg, self._pitch_bin_deg = self.grid.yaw_bin_deg, self.grid.pitch_bin_deg
+        grid = self.grid.cells
+        self.off_grid_state, self.lost_state = self.grid.off_grid, self.grid.lost
         self._first_toy_state = grid + 2
         self.states = grid + 2 + self.toys
         self.actions = TOY_ACTION_OFFSET + self.toys
@@ -157,40 +145,16 @@ class GazeFollowingAgent:
             if not 0 <= looking_at < self.toys:
                 raise ValueError(f"looking_at {looking_at} is neither her ({LOOKING_AT_HER}) nor a toy")
             return self._first_toy_state + looking_at
-        if head_pose is None:
-            return self.lost_state
-        x, y, z = head_pose.tolist()
-        if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
-            return self.lost_state
-        yaw_bin = math.floor((math.degrees(math.atan2(x, -z)) - self.yaw_range_deg[0]) / self._yaw_bin_deg)
-        pitch_bin = math.floor((math.degrees(math.atan2(y, math.hypot(x, z))) - self.pitch_range_deg[0])
-                               / self._pitch_bin_deg)
-        if 0 <= yaw_bin < self.parameters.yaw_bins and 0 <= pitch_bin < self.parameters.pitch_bins:
-            return yaw_bin * self.parameters.pitch_bins + pitch_bin
-        return self.off_grid_state
+        return self.grid.cell_of(head_pose)
 
     def states_at_her(self, head_poses: np.ndarray) -> np.ndarray:
         """``state_of(pose, LOOKING_AT_HER)`` for each row of ``head_poses`` (N, 3), bit for bit
         (compiled; the few poses at a bin's edge through ``state_of`` itself)."""
-        states, near_edge = reinforcement_kernel.states_at_her(
-            np.ascontiguousarray(head_poses, dtype=float), self.yaw_range_deg[0], self._yaw_bin_deg,
-            self.parameters.yaw_bins, self.pitch_range_deg[0], self._pitch_bin_deg, self.parameters.pitch_bins,
-            self.off_grid_state, self.lost_state)
-        for row in np.flatnonzero(near_edge):
-            states[row] = self.state_of(head_poses[row], LOOKING_AT_HER)
-        return states
+        return self.grid.cells_exact(head_poses)
 
     def pose_states(self, head_poses: np.ndarray) -> np.ndarray:
         """``state_of(pose, LOOKING_AT_HER)`` for each row of ``head_poses`` (N, 3)."""
-        yaw, pitch = yaw_pitch_deg(np.asarray(head_poses, dtype=float))
-        lost = ~(np.isfinite(yaw) & np.isfinite(pitch))
-        with np.errstate(invalid="ignore"):
-            yaw_bin = np.floor((yaw - self.yaw_range_deg[0]) / self._yaw_bin_deg)
-            pitch_bin = np.floor((pitch - self.pitch_range_deg[0]) / self._pitch_bin_deg)
-            on_grid = ((yaw_bin >= 0) & (yaw_bin < self.parameters.yaw_bins)
-                       & (pitch_bin >= 0) & (pitch_bin < self.parameters.pitch_bins))
-        states = np.where(on_grid, yaw_bin * self.parameters.pitch_bins + pitch_bin, self.off_grid_state)
-        return np.where(lost, self.lost_state, states).astype(int)
+        return self.grid.cells_of(head_poses)
 
     # --- acting and learning ---------------------------------------------------------------------
 

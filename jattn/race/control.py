@@ -2,8 +2,15 @@
 
 Mixed setting, at the active learner's checkpoints: each of two learners -- the paper's RBFN
 with its cross-validation, and the passive learner's network trained offline to convergence --
-on each of two data -- Nico's points, and the passive learner's gaze-following labels (the
-pairs it learns from, toys placed anew) -- on the first n samples.
+on each of two data, the first n samples:
+
+- Nico's points: it chose the toy and pointed; her head pose 2 s after the arm stopped; the
+  label where its stereo saw the toy it pointed at;
+- gaze-following labels: beside each point, she chose a toy herself (``Course.choices_of``,
+  ``episodes/robot_led.her_choice_after``): the same caregiver, the same timeline and tracker,
+  her pose read at the same delay, on the same fixed layout, as many; the label is her toy where
+  Nico's survey put it. Who chose the toy is the one difference: a point draws her to Nico's
+  toy (or, ambiguous, to a neighbour: the label is then wrong), her own choice is hers.
 """
 
 from __future__ import annotations
@@ -13,28 +20,10 @@ import numpy as np
 from jattn.config import Config
 from jattn.learning.passive import PassiveLearner
 from jattn.race.course import Course
-from jattn.race.learner import Lane
 from jattn.race.learners import active
-from jattn.race.learners.passive import EVENT_BLOCK, PassiveRunner
 from jattn.race.registry import checkpoints, entry
 
 CONTROLS = ("rbfn_pointing", "network_pointing", "rbfn_gazefollowing", "network_gazefollowing")
-
-
-def gaze_following_labels(config: Config, course: Course, parameters, count: int
-                          ) -> tuple[np.ndarray, np.ndarray]:
-    """The first ``count`` (perceived head pose, perceived position of the toy at Nico's fovea)
-    pairs the passive learner learns from in the mixed setting, toys placed anew (its own
-    events: the same stream as its race's)."""
-    group = list(range(len(course.people.subjects)))
-    runner = PassiveRunner(Lane(config, course, group, "mixed", 0), parameters, "moving")
-    labels: list = []
-    done = 0
-    while sum(len(poses) for poses, _ in labels) < count:
-        runner.feed(done + EVENT_BLOCK // 10, labels)
-        done += EVENT_BLOCK // 10
-    poses = np.concatenate([poses for poses, _ in labels])[:count]
-    return poses, np.concatenate([where for _, where in labels])[:count]
 
 
 def control_curves(config: Config, course: Course, chosen: dict, rbfn_pointing: list[float]
@@ -44,7 +33,7 @@ def control_curves(config: Config, course: Course, chosen: dict, rbfn_pointing: 
     steps = checkpoints(config, entry("active"), "mixed")
     people, group = course.people, list(range(len(course.people.subjects)))
     data = {"pointing": course.points_of(group, steps[-1]),
-            "gazefollowing": gaze_following_labels(config, course, chosen["passive"], steps[-1])}
+            "gazefollowing": course.choices_of(group, steps[-1])}
     rbfn = chosen["active"].settings(config.rbfn)
     curves = {"rbfn_pointing": rbfn_pointing}
     poses, targets_m = data["gazefollowing"]

@@ -40,6 +40,9 @@ class Course:
     test_subjects: np.ndarray  # (T,)
     test_toys: np.ndarray  # (T,) the toy she looked at (scoring only)
     test_poses: np.ndarray  # (T, 3) her perceived resting head pose
+    # The 2x2 control's labels where she chose the toy, one beside each of Nico's points (same order).
+    choice_head_poses: np.ndarray | None = None  # (N, 3) perceived, NaN where lost
+    choice_targets_m: np.ndarray | None = None  # (N, 3) her toy where Nico's survey put it
 
     @property
     def streams(self) -> RaceStreams:
@@ -49,6 +52,13 @@ class Course:
         """The first ``count`` of Nico's samples for these caregivers, in the order it took them."""
         rows = np.flatnonzero(np.isin(self.point_subjects, subjects))[:count]
         return self.point_head_poses[rows], self.point_targets_m[rows]
+
+    def choices_of(self, subjects: list[int], count: int) -> tuple[np.ndarray, np.ndarray]:
+        """The first ``count`` labels where she chose the toy, beside ``points_of``'s."""
+        if self.choice_head_poses is None or self.choice_targets_m is None:
+            raise ValueError("this course has no labels of her own choosing")
+        rows = np.flatnonzero(np.isin(self.point_subjects, subjects))[:count]
+        return self.choice_head_poses[rows], self.choice_targets_m[rows]
 
     def groups(self, setting: str) -> list[list[int]]:
         """The caregivers each learner of a setting learns from: all of them, or one each."""
@@ -86,8 +96,8 @@ def build(config: Config, seed: int, reach_model: Artifact | dict[str, np.ndarra
     subjects = people_of(config, seed)
     arrays = reach_model.arrays if isinstance(reach_model, Artifact) else reach_model
     points = max(settings.active_checkpoints[-1], settings.active_same_checkpoints[-1] * len(subjects))
-    people, samples, point_s = calibrate_people(config, subjects, streams.tracker(), arrays, points,
-                                                streams.points(), streams.camera)
+    people, samples, point_s, her_own = calibrate_people(config, subjects, streams.tracker(), arrays, points,
+                                                        streams.points(), streams.camera, streams.her_choices())
     test_rng, test_noise = streams.test(), streams.test_tracker()
     whom, toys, poses = [], [], []
     for subject in range(len(subjects)):
@@ -97,5 +107,7 @@ def build(config: Config, seed: int, reach_model: Artifact | dict[str, np.ndarra
         toys.append(chosen)
         poses.append(perceived)
     whom_points, poses_points, toys_points = (np.array(column) for column in zip(*samples, strict=True))
+    whom_chosen, poses_chosen, toys_chosen = (np.array(column) for column in zip(*her_own, strict=True))
+    assert np.array_equal(whom_chosen, whom_points)  # one beside each point
     return Course(seed, people, whom_points, poses_points, toys_points, point_s,
-                  np.concatenate(whom), np.concatenate(toys), np.concatenate(poses))
+                  np.concatenate(whom), np.concatenate(toys), np.concatenate(poses), poses_chosen, toys_chosen)

@@ -16,6 +16,8 @@ from jattn.core.timing import FRAME_S
 from jattn.race.learner import FRAMES, POINTS
 from jattn.race.registry import of_run, runs
 
+UNITS = ("events", "time")  # her gaze events; seconds of her time
+
 
 def raced() -> list[tuple[str, str]]:
     """Every (run key, setting) curve of the ``learners`` artifact, in the registry's order."""

@@ -15,10 +15,11 @@ from typing import Any
 from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.learning.active import ActiveParameters
+from jattn.learning.bandit import BanditParameters
 from jattn.learning.passive import PassiveParameters
 from jattn.learning.reinforcement import ReinforcementParameters
 from jattn.race.learner import EVENTS, FRAMES, POINTS, Entry, Run
-from jattn.race.learners import active, passive, reinforcement
+from jattn.race.learners import active, bandit, passive, reinforcement
 
 LEARNERS: tuple[Entry, ...] = (
     Entry("active", ActiveParameters, active.make, POINTS),
@@ -30,6 +31,10 @@ LEARNERS: tuple[Entry, ...] = (
     # "rl": its name in the learners artifact since the first race (renaming it changes the bytes).
     Entry("reinforcement", ReinforcementParameters, reinforcement.make, FRAMES, key="rl",
           configure=lambda config: {"algorithm": config.learners.reinforcement_algorithm}),
+    # LinUCB over the same pose cells, in the same sessions with the same reward: the environment's
+    # constants (her frames, rewards, habituation) are the reinforcement learner's.
+    Entry("bandit", BanditParameters, bandit.make, FRAMES, checkpoints_of="reinforcement",
+          configure=lambda config: {"environment": chosen_one(config, "reinforcement")}),
 )
 REFERENCE = "active"  # the learner the others' factors are measured against (the paper's)
 
@@ -69,9 +74,18 @@ def parameters(item: Entry, values: dict[str, Any], config: Config, where: str) 
 
 
 def chosen(config: Config) -> dict[str, Any]:
-    """Every learner's parameters: its module's defaults, overridden by ``learners.<name>``."""
-    return {item.name: parameters(item, getattr(config.learners, item.name, {}), config,
-                                  f"learners.{item.name}") for item in LEARNERS}
+    """Every learner's parameters: its module's defaults, overridden by the tuning's winners
+    (``tuned.<name>``, configs/learners_tuned.yaml), those by ``learners.<name>``."""
+    return {item.name: chosen_one(config, item.name) for item in LEARNERS}
+
+
+def chosen_one(config: Config, name: str) -> Any:
+    """One learner's parameters, as ``chosen`` gives them."""
+    item = entry(name)
+    tuned, own = getattr(config.tuned, name, {}), getattr(config.learners, name, {})
+    # Blamed on the section a bad value comes from: the config's own overrides, or the tuning's file.
+    parameters(item, tuned, config, f"tuned.{name} (configs/learners_tuned.yaml: rerun make tune-learners)")
+    return parameters(item, {**tuned, **own}, config, f"learners.{name}")
 
 
 def checkpoints(config: Config, item: Entry, setting: str) -> tuple[int, ...]:

@@ -43,14 +43,16 @@ from jattn.artifacts.store import Artifact
 from jattn.config import Config
 from jattn.core.cores import Leased
 from jattn.core.progress import Progress, no_progress
-from jattn.evaluation.intervals import crossings, factor_summary, level_summary, t_interval
+from jattn.evaluation.censored import MIN_SEEDS, crossings_of, factor_summary, level_summary
+from jattn.evaluation.intervals import t_interval
 from jattn.race import course as courses
 from jattn.race import registry
 from jattn.race.control import CONTROLS, control_curves
 from jattn.race.course import SETTINGS
 from jattn.race.engine import event_s, race
-from jattn.race.experience import area_under_curve, experience
+from jattn.race.experience import UNITS, area_under_curve, experience
 from jattn.race.learner import FRAMES
+from jattn.race.tuning import world_digest
 
 
 def one_seed(config: Config, seed: int, reach_model: dict[str, np.ndarray]) -> dict:
@@ -103,7 +105,7 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
                                                                                                  setting))
     for key in results[0]["curves"]:
         arrays[key] = np.array([result["curves"][key] for result in results])  # seeds first
-    metrics = _metrics(arrays, settings.levels, len(config.world.toys), config.babble.samples)
+    metrics = _metrics(arrays, config)
     # Speed (varies run to run, like collect-headpose's realtime_factor).
     metrics["wall_s"] = round(time.perf_counter() - began, 1)
     metrics["jobs"] = jobs
@@ -113,16 +115,23 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
 
 
 def _interval(values: np.ndarray) -> dict:
+    """The mean over seeds and its 95% t-interval; no interval below ``MIN_SEEDS`` seeds."""
     mean, low, high = t_interval(values)
-    return {"mean": float(mean), "low": float(low), "high": float(high)}
+    if len(values) < MIN_SEEDS:
+        return {"mean": float(mean), "low": None, "high": None, "seeds": len(values)}
+    return {"mean": float(mean), "low": float(low), "high": float(high), "seeds": len(values)}
 
 
-def _metrics(arrays: dict[str, np.ndarray], levels: tuple[float, ...], toys: int,
-             babbling_samples: int) -> dict:
-    metrics: dict = {"seeds": len(arrays["seeds"]), "chance": 1 / toys, "levels": list(levels),
-                     "babbling_samples": babbling_samples,
+def _metrics(arrays: dict[str, np.ndarray], config: Config) -> dict:
+    levels, babbling = config.learners.levels, config.babble.samples
+    metrics: dict = {"seeds": len(arrays["seeds"]), "chance": 1 / len(config.world.toys),
+                     "levels": list(levels),
+                     "babbling_samples": babbling,
                      "point_s_mean": float(arrays["point_s"].mean()),
-                     "gaze_event_s_mean": float(arrays["gaze_event_s"].mean())}
+                     "gaze_event_s_mean": float(arrays["gaze_event_s"].mean()),
+                     "tuning": {"digest": config.tuned.tuning or None,
+                                "world_matches": config.tuned.world == world_digest(config)}}
+    found: dict = {}  # (run key, setting, level, unit) -> (per-seed crossings, budgets)
     for item, run in registry.runs():
         for setting in run.settings:
             name, curves = f"{run.key}_{setting}", arrays[f"accuracy_{run.key}_{setting}"]
@@ -131,25 +140,29 @@ def _metrics(arrays: dict[str, np.ndarray], levels: tuple[float, ...], toys: int
             metrics[f"auc_{name}"] = float(area_under_curve(steps, curves).mean())
             metrics[f"budget_{name}"] = int(steps[-1])
             for level in levels:
-                for unit in ("events", "time"):
+                for unit in (*UNITS, "own"):
+                    axis = steps if unit == "own" else experience(arrays, run.key, setting, unit)
+                    found[run.key, setting, level, unit] = crossings_of(axis, curves, level)
+                for unit in UNITS:
                     metrics[f"{unit}_to_{round(100 * level)}_{name}"] = level_summary(
-                        experience(arrays, run.key, setting, unit), curves, level)
+                        *found[run.key, setting, level, unit])
     reference = registry.entry(registry.REFERENCE).artifact_key
     baselines = [run.key for item, run in registry.runs() if run.baseline and item.name != registry.REFERENCE]
     for setting in ("same", "mixed"):
         for level in levels:
-            for unit in ("events", "time"):
-                active = crossings(experience(arrays, reference, setting, unit),
-                                   arrays[f"accuracy_{reference}_{setting}"], level)
-                for baseline in baselines:
-                    axis = experience(arrays, baseline, setting, unit)
-                    found = crossings(axis, arrays[f"accuracy_{baseline}_{setting}"], level)
+            for baseline in baselines:
+                for unit in UNITS:
                     metrics[f"factor_{unit}_{round(100 * level)}_{baseline}_{setting}"] = factor_summary(
-                        found, active, axis[:, -1])
+                        *found[baseline, setting, level, unit], *found[reference, setting, level, unit])
+                # The paper's units (sec. V, Table I): the baseline's own samples or time steps over the
+                # active learner's points *and* its babbling (the paper's 220).
+                points, budgets = found[reference, setting, level, "own"]
+                metrics[f"factor_paper_{round(100 * level)}_{baseline}_{setting}"] = factor_summary(
+                    *found[baseline, setting, level, "own"], points + babbling, budgets + babbling)
     for name in CONTROLS:
         curves = arrays[f"control_{name}"]
         metrics[f"control_final_accuracy_{name}"] = _interval(curves[:, -1])
         for level in levels:
             metrics[f"control_samples_to_{round(100 * level)}_{name}"] = level_summary(
-                arrays[f"checkpoints_{reference}_mixed"], curves, level)
+                *crossings_of(arrays[f"checkpoints_{reference}_mixed"], curves, level))
     return metrics

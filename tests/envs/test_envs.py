@@ -15,6 +15,7 @@ from jattn.config import load_config
 from jattn.core.streams import ActiveStreams, RaceStreams
 from jattn.envs.gaze_following import GazeFollowingEnv
 from jattn.envs.point_and_read import PointAndReadEnv
+from jattn.learning.bandit import LinUcbAgent
 from jattn.learning.reinforcement import LOOKING_AT_HER, GazeFollowingAgent
 from jattn.race import registry
 from jattn.race.engine import race
@@ -154,6 +155,41 @@ def test_the_race_s_reinforcement_learner_through_the_env_gives_compare_learners
         curve.append(course.score([named], [group]))
     assert curve == expected
     assert steps > config.learners.reinforcement_session_steps, "the test must cross a session"
+
+
+def test_the_contextual_bandit_through_the_env_gives_compare_learners_curve(run_dir):
+    """docs/envs.md's example: LinUCB driven through the env is the race's bandit, bit for bit."""
+    config = load_config(CI_CONFIG, overrides=list(SMALL))
+    env = GazeFollowingEnv(config, reach_model=run_dir)
+    seed, params = 0, registry.chosen(config)["bandit"]
+    env.reset(seed=seed)
+    course = env.course
+    expected = race(registry.entry("bandit"), config, course, params, "mixed").accuracy
+    group = list(range(len(course.people.subjects)))
+    agent = LinUcbAgent(params, len(course.people.toys_perceived_m),
+                        pose_range_directions=range_directions(course.people, group))
+    curve, steps = [], 0
+    for checkpoint in config.learners.reinforcement_checkpoints:
+        while steps < checkpoint:
+            if steps % config.learners.reinforcement_session_steps == 0:
+                observation, _ = env.reset(seed=seed if steps == 0 else None)
+                cell = agent.grid.cell_of(_pose(observation))
+                arm = agent.choose(cell)
+            at_her = observation["fovea"] == 0
+            observation, reward, _, _, _ = env.step(arm if at_her else 0)  # arm k+1 is toy k: the action
+            if at_her:
+                agent.update(cell, arm, reward)
+            if observation["fovea"] == 0:
+                cell = agent.grid.cell_of(_pose(observation))
+                arm = agent.choose(cell)
+            steps += 1
+        curve.append(course.score([agent.name_toys(course.test_poses_of(group))], [group]))
+    assert curve == expected
+    assert np.count_nonzero(agent.pulls[:, 1:]) > 5
+
+
+def _pose(observation):
+    return observation["head_pose"] if observation["head_tracked"] else np.full(3, np.nan)
 
 
 def _state(agent, observation):

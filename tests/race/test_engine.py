@@ -73,9 +73,11 @@ def _course(seat_shift_m=0.0, face_shift_m=0.0, seed=3) -> Course:
     toys = rng.integers(len(TOYS_M), size=40)
     who = np.arange(40) % 2
     test_toys = rng.integers(len(TOYS_M), size=20)
+    hers = rng.integers(len(TOYS_M), size=40)  # the control's labels: toys she chose
     return Course(seed, people, who, _fake_rest_poses(None, 0, TOYS_M[toys], rng, None)[0],
                       TOYS_M[toys] + 0.005, 10.6, np.arange(20) % 2, test_toys,
-                      _fake_rest_poses(None, 0, TOYS_M[test_toys], rng, None)[0])
+                      _fake_rest_poses(None, 0, TOYS_M[test_toys], rng, None)[0],
+                      _fake_rest_poses(None, 0, TOYS_M[hers], rng, None)[0], TOYS_M[hers] + 0.005)
 
 
 def _everything(config, course):
@@ -95,6 +97,62 @@ def test_moving_her_true_seat_while_nico_perceives_the_same_leaves_every_learner
     assert here == _everything(config, _course(seat_shift_m=np.array([0.08, 0.03, -0.05])))
     # The test has teeth: moving where Nico found her face changes what the learners receive.
     assert here != _everything(config, _course(face_shift_m=np.array([0.08, 0.03, -0.05])))
+
+
+# What the simulator knows of her and the table, and Nico does not: her seat, where her head
+# rests facing Nico, the toys where they are, her sway. Only the world's side reads them.
+TRUTH = ("heads_m", "eyes_m", "toys_true_m", "caregiver")
+_WORLD_SIDE = [0]  # > 0 while the world draws what Nico perceives
+
+
+@dataclasses.dataclass(frozen=True)
+class _Guarded(People):
+    """People whose truth raises when read from anywhere but the world's side."""
+
+    def __getattribute__(self, name):
+        if name in TRUTH and not _WORLD_SIDE[0]:
+            raise AssertionError(f"a learner read people.{name}: the simulator's truth")
+        return super().__getattribute__(name)
+
+
+def _world_side(function):
+    def drawn(*args, **kwargs):
+        _WORLD_SIDE[0] += 1
+        try:
+            return function(*args, **kwargs)
+        finally:
+            _WORLD_SIDE[0] -= 1
+    return drawn
+
+
+class _WorldFrames(_FakeFrames):
+    """Her frames, drawn on the world's side; ``relabel`` permutes the toy her head is on (the
+    truth the counters read), which changes nothing Nico perceives."""
+
+    relabel = None
+
+    def __init__(self, *args):
+        _world_side(super().__init__)(*args)
+
+    def step(self, rng):
+        pose, attended, interesting = _world_side(super().step)(rng)
+        return pose, attended if self.relabel is None else int(self.relabel[attended]), interesting
+
+
+def test_no_learner_reads_the_truth_and_relabelling_it_changes_no_curve(fake_perception, monkeypatch):
+    config = _config(passive_checkpoints=(200, 600), reinforcement_checkpoints=(300, 1500),
+                     reinforcement_same_checkpoints=(300, 800))
+    monkeypatch.setattr(reinforcement_runner, "CaregiverFrames", _WorldFrames)
+    here = _everything(config, _course())
+    course = _course()
+    fields = {field.name: getattr(course.people, field.name) for field in dataclasses.fields(People)}
+    guarded = dataclasses.replace(course, people=_Guarded(**fields))
+    monkeypatch.setattr(passive_runner, "event_block", _world_side(passive_runner.event_block))
+    assert _everything(config, guarded) == here  # every learner, both settings, the control
+    monkeypatch.setattr(_WorldFrames, "relabel", np.array([3, 0, 5, 1, 4, 2]))
+    assert _everything(config, guarded) == here
+    with pytest.raises(AssertionError, match="toys_true_m"):  # the guard has teeth
+        _ = guarded.people.toys_true_m
 
 
 class _Recording:
@@ -137,9 +195,10 @@ def test_the_test_is_drawn_apart_from_the_active_learners_points(fake_perception
     # larger active budget must leave the test trials as they were.
     people = _course().people
 
-    def calibrate(config, subjects, noise, reach_model, points, rng, camera_seed):
+    def calibrate(config, subjects, noise, reach_model, points, rng, camera_seed, her_choices):
         poses = _unit(rng.normal(size=(points, 3)))
-        return people, [(k % 2, poses[k], TOYS_M[k % len(TOYS_M)]) for k in range(points)], 10.6
+        samples = [(k % 2, poses[k], TOYS_M[k % len(TOYS_M)]) for k in range(points)]
+        return people, samples, 10.6, samples
 
     monkeypatch.setattr(courses, "calibrate_people", calibrate)
     monkeypatch.setattr(courses, "people_of", lambda config, seed: people.subjects)
@@ -199,6 +258,7 @@ def test_a_learner_added_to_the_registry_races_and_enters_the_artifact(fake_perc
     steps = {f"checkpoints_{item.artifact_key}_{setting}": np.array(registry.checkpoints(config, item, setting))
              for item in registry.LEARNERS for setting in ("same", "mixed")}
     arrays = {"seeds": np.array([3]), **{key: np.array([value]) for key, value in curves.items()}, **steps}
-    metrics = compare_learners._metrics(arrays, (0.5,), len(TOYS_M), 40)
+    metrics = compare_learners._metrics(arrays, dataclasses.replace(config, learners=dataclasses.replace(
+        config.learners, levels=(0.5,))))
     assert metrics["final_accuracy_first_toy_mixed"]["mean"] == share
     assert "factor_events_50_first_toy_same" in metrics  # a baseline beside passive and rl

@@ -9,6 +9,9 @@ Nico found her face to the toys of its survey and to its own eyes.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
 
 from jattn.episodes.caregiver_frames import CaregiverFrames
@@ -26,16 +29,16 @@ def range_directions(people: People, group: list[int]) -> np.ndarray:
     return offsets / np.linalg.norm(offsets, axis=1, keepdims=True)
 
 
-class ReinforcementRunner:
-    """The agent of one lane and its sessions, each with the next of its caregivers in turn."""
+class FramesRunner:
+    """A 10 Hz learner of one lane and its sessions, each with the next of its caregivers in turn:
+    ``interact(stream, caregiver_rng)`` starts a session for its agent (``agent``, whose
+    ``name_toys`` answers); ``environment``: her frames' constants (``p_valid``). Every such
+    learner of a seed meets the same caregivers frame for frame (the same session streams)."""
 
-    def __init__(self, lane: Lane, parameters: ReinforcementParameters):
-        people = lane.course.people
-        self.lane, self.parameters = lane, parameters
-        self.agent = GazeFollowingAgent(parameters, people.toy_directions(),
-                                        lane.streams.reinforcement_agent(lane.setting, lane.group[0]),
-                                        pose_range_directions=range_directions(people, lane.group))
-        self.sessions: list[tuple[CaregiverFrames, Interaction]] = []  # one per session so far
+    def __init__(self, lane: Lane, agent, environment: ReinforcementParameters,
+                 interact: Callable[[CaregiverFrames, np.random.Generator], Any]):
+        self.lane, self.agent, self.environment, self.interact = lane, agent, environment, interact
+        self.sessions: list[tuple[CaregiverFrames, Any]] = []  # one per session so far
         self.steps = 0
 
     @property
@@ -51,9 +54,9 @@ class ReinforcementRunner:
             if into == 0:
                 subject = lane.group[session % len(lane.group)]
                 caregiver, tracker = lane.streams.reinforcement_session(lane.setting, lane.group[0], session)
-                stream = CaregiverFrames(lane.config, lane.course.people, subject, self.parameters.p_valid,
+                stream = CaregiverFrames(lane.config, lane.course.people, subject, self.environment.p_valid,
                                          settings.reinforcement_pause_s, tracker)
-                self.sessions.append((stream, Interaction(self.agent, stream, caregiver)))
+                self.sessions.append((stream, self.interact(stream, caregiver)))
             advance = min(until - steps, settings.reinforcement_session_steps - into)
             self.sessions[-1][1].advance(advance)
             steps += advance
@@ -63,5 +66,9 @@ class ReinforcementRunner:
         return self.agent.name_toys(head_poses)
 
 
-def make(lane: Lane, parameters: ReinforcementParameters) -> ReinforcementRunner:
-    return ReinforcementRunner(lane, parameters)
+def make(lane: Lane, parameters: ReinforcementParameters) -> FramesRunner:
+    people = lane.course.people
+    agent = GazeFollowingAgent(parameters, people.toy_directions(),
+                               lane.streams.reinforcement_agent(lane.setting, lane.group[0]),
+                               pose_range_directions=range_directions(people, lane.group))
+    return FramesRunner(lane, agent, parameters, lambda stream, rng: Interaction(agent, stream, rng))
