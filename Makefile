@@ -92,10 +92,10 @@ active: $(TARGET_active) $(FIGURES_active)
 	$(call redraw_report_after,$(TARGET_active))
 
 # The same search of every learner's unsourced constants (tuning.seeds); its winners are written
-# to configs/learners_tuned.yaml (which configs/default.yaml extends) for compare-learners, never
+# to data/learners_tuned.yaml (which configs/default.yaml extends) for compare-learners, never
 # typed by hand. Not in `make all`; a file target, like active. Killed, it resumes where it
 # stopped (each candidate's curves are cached in the runs folder).
-TUNED_CONFIG := configs/learners_tuned.yaml
+TUNED_CONFIG := data/learners_tuned.yaml
 tune-learners: $(TARGET_tune_learners)
 	$(BIN)/python -m jattn.make.tuned $(RUNDIR) $(TUNED_CONFIG)
 	$(call redraw_report_after,$(TARGET_tune_learners))

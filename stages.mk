@@ -215,8 +215,8 @@ SOURCES_compare_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/cor
   jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
   jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
   jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py \
-  jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/learning/__init__.py \
-  jattn/learning/active.py jattn/learning/attention.py jattn/learning/bandit.py \
+  jattn/evaluation/__init__.py jattn/evaluation/censored.py jattn/evaluation/intervals.py \
+  jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py jattn/learning/bandit.py \
   jattn/learning/bandit_kernel.py jattn/learning/forward_model.py jattn/learning/gaze_session.py \
   jattn/learning/passive.py jattn/learning/passive_kernel.py jattn/learning/pose_grid.py \
   jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
@@ -226,11 +226,11 @@ SOURCES_compare_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/cor
   jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/control.py jattn/race/course.py \
   jattn/race/engine.py jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
   jattn/race/learners/active.py jattn/race/learners/bandit.py jattn/race/learners/passive.py \
-  jattn/race/learners/reinforcement.py jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py \
-  jattn/robot/gaze.py jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/compare_learners.py \
-  jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py \
-  jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py \
-  jattn/world/subjects.py jattn/world/sway.py
+  jattn/race/learners/reinforcement.py jattn/race/registry.py jattn/race/tuning.py jattn/robot/__init__.py \
+  jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py jattn/stages/__init__.py \
+  jattn/stages/compare_learners.py jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py \
+  jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
+  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
 $(RUNDIR)/learners.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn babble learners tuned) $(SOURCES_compare_learners)
 	$(JATTN) compare-learners $(COMMON)
 

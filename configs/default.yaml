@@ -4,7 +4,7 @@
 
 # The learners' tuned constants (the tuned: section): written by `make tune-learners`, never by
 # hand.
-extends: learners_tuned.yaml
+extends: ../data/learners_tuned.yaml
 
 run:
   name: default
@@ -315,7 +315,7 @@ learners:
   reinforcement_algorithm: sarsa
   # Overrides of the learners' own parameters, key by key (learning/active.py, passive.py,
   # reinforcement.py and bandit.py give each default and whether it is from the source), over
-  # the tuning's winners (tuned: below, from configs/learners_tuned.yaml). None here: the race
+  # the tuning's winners (the tuned: section, from data/learners_tuned.yaml). None here: the race
   # runs with what the search found.
   active: {}
   passive: {}

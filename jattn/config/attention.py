@@ -142,7 +142,7 @@ class TuningConfig:
 @dataclass(frozen=True)
 class TunedConfig:
     """The winners of a ``tune-learners`` run, as ``python -m jattn.make.tuned`` writes them
-    (``configs/learners_tuned.yaml``): ``learners.<name>`` overrides them key by key."""
+    (``data/learners_tuned.yaml``): ``learners.<name>`` overrides them key by key."""
 
     tuning: str = ""  # the tuning artifact's npz digest ("" if none)
     world: str = ""  # race/tuning.world_digest of the config it ran on

@@ -32,7 +32,7 @@ TARGETS = (
     ),
     (
         "tune-learners",
-        "the same search for every learner (`learners_tuning.*`, `configs/learners_tuned.yaml`)",
+        "the same search for every learner (`learners_tuning.*`, `data/learners_tuned.yaml`)",
         False,
         ("stage", "learners_tuning"),
     ),

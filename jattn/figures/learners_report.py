@@ -171,7 +171,7 @@ def _tuning(learners: dict, tuning: dict | None) -> str:
         world = ("it was tuned on this world." if used["world_matches"] else
                  "**it was tuned on another world** (its digest differs).")
         source = (f"The comparison ran with the winners of the tuning `{used['digest'][:12]}` "
-                  f"(`configs/learners_tuned.yaml`); {world}")
+                  f"(`data/learners_tuned.yaml`); {world}")
     else:
         source = "The comparison ran with the modules' defaults: no tuning's winners in its config."
     if tuning is None:

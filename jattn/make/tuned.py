@@ -1,6 +1,6 @@
 """The tuning's winners as a config file: ``python -m jattn.make.tuned RUN_DIR OUT`` reads
 ``RUN_DIR/learners_tuning.npz/.yaml`` (checked, as every artifact is loaded) and writes ``OUT``
-(``configs/learners_tuned.yaml``, which ``configs/default.yaml`` extends): its ``tuned:`` section
+(``data/learners_tuned.yaml``, which ``configs/default.yaml`` extends): its ``tuned:`` section
 holds the tuning's npz digest, the world it ran on (``race/tuning.world_digest``) and each
 learner's winner, so that ``compare-learners`` never runs on numbers typed by hand and its report
 names the search behind them. ``make tune-learners`` runs it after the search.

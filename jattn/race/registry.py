@@ -32,9 +32,11 @@ LEARNERS: tuple[Entry, ...] = (
     Entry("reinforcement", ReinforcementParameters, reinforcement.make, FRAMES, key="rl",
           configure=lambda config: {"algorithm": config.learners.reinforcement_algorithm}),
     # LinUCB over the same pose cells, in the same sessions with the same reward: the environment's
-    # constants (her frames, rewards, habituation) are the reinforcement learner's.
+    # constants (her frames, rewards, habituation) are the reinforcement learner's -- its module's,
+    # as learners.reinforcement sets them (the tuning searches none of them, so not tuned.*).
     Entry("bandit", BanditParameters, bandit.make, FRAMES, checkpoints_of="reinforcement",
-          configure=lambda config: {"environment": chosen_one(config, "reinforcement")}),
+          configure=lambda config: {"environment": parameters(
+              entry("reinforcement"), config.learners.reinforcement, config, "learners.reinforcement")}),
 )
 REFERENCE = "active"  # the learner the others' factors are measured against (the paper's)
 
@@ -75,7 +77,7 @@ def parameters(item: Entry, values: dict[str, Any], config: Config, where: str) 
 
 def chosen(config: Config) -> dict[str, Any]:
     """Every learner's parameters: its module's defaults, overridden by the tuning's winners
-    (``tuned.<name>``, configs/learners_tuned.yaml), those by ``learners.<name>``."""
+    (``tuned.<name>``, data/learners_tuned.yaml), those by ``learners.<name>``."""
     return {item.name: chosen_one(config, item.name) for item in LEARNERS}
 
 
@@ -84,7 +86,7 @@ def chosen_one(config: Config, name: str) -> Any:
     item = entry(name)
     tuned, own = getattr(config.tuned, name, {}), getattr(config.learners, name, {})
     # Blamed on the section a bad value comes from: the config's own overrides, or the tuning's file.
-    parameters(item, tuned, config, f"tuned.{name} (configs/learners_tuned.yaml: rerun make tune-learners)")
+    parameters(item, tuned, config, f"tuned.{name} (data/learners_tuned.yaml: rerun make tune-learners)")
     return parameters(item, {**tuned, **own}, config, f"learners.{name}")
 
 

@@ -16,7 +16,7 @@ same chance to prepare. Every learner of the race's registry gets the same searc
   over the seeds. The best is the winner (the defaults win a tie).
 
 The winners go to the comparison through a config file, never by hand:
-``python -m jattn.make.tuned`` (``make tune-learners``) writes ``configs/learners_tuned.yaml``
+``python -m jattn.make.tuned`` (``make tune-learners``) writes ``data/learners_tuned.yaml``
 from this artifact -- its digest, the world it ran on, the winners -- and the default config
 extends it. The search starts from the modules' defaults whatever that file holds.
 

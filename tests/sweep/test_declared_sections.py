@@ -38,7 +38,7 @@ SHRINK = {
                  "learners.active_same_checkpoints=[2]", "learners.passive_checkpoints=[1]",
                  "learners.passive_same_checkpoints=[1]", "learners.reinforcement_checkpoints=[1]",
                  "learners.reinforcement_same_checkpoints=[1]", "learners.reinforcement_session_steps=1",
-                 "tuning.seeds=[1000]", "tuning.candidates_per_dimension=1"]
+                 "tuning.seeds=[1000]", "tuning.candidates_per_round=1", "tuning.rounds=1"]
        for command in ("tune-learners", "compare-learners")},
     "active": ["active.seeds=[0]", "active.budget=4", "active.checkpoints=[2, 4]",
                "active.test_trials_per_subject=1"],
