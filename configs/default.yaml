@@ -326,7 +326,7 @@ tuning:
   # tune-learners: the same search for every learner (jattn/race/tuning.py): the module's
   # defaults, then rounds of Sobol candidates, each later round around the best so far.
   seeds: [1000, 1001, 1002, 1003]   # never among learners.seeds (refused); their own people
-  candidates_per_round: 32          # per learner, the same for all
+  candidates_per_round: 16          # per learner, the same for all
   rounds: 2
 
 render:

@@ -135,7 +135,7 @@ class TuningConfig:
     # Every learner: this many candidates per round (a scrambled Sobol design; a power of two keeps
     # it balanced), the module's defaults before the first round; each round after the first
     # searches ranges moved to the best so far (race/tuning).
-    candidates_per_round: int = bounded(ge=1, le=4096, default=32)
+    candidates_per_round: int = bounded(ge=1, le=4096, default=16)
     rounds: int = bounded(ge=1, le=10, default=2)
 
 

@@ -14,9 +14,10 @@ rounds, on the same seeds and objective (``stages/tune_learners``).
 - **Round 1**: the module's defaults, then a scrambled Sobol design over the space (log scale
   for rates, scales and counts).
 - **Round r + 1**: a Sobol design over each dimension's range moved to the best candidate so
-  far: where it lies within ``EDGE`` of an end that is not a ``Bound``'s physical limit, the
+  far: where it lies within ``EDGE`` of an end that is not a ``Bound``'s limit, the
   range keeps its width and is centred on it (so it reaches past that end); elsewhere it is
-  halved around it (a finer look). Physical limits clip every range.
+  halved around it (a finer look). The limits clip every range: physical ones (a step of at
+  most 1, a discount below 1) and the passive learner's stated compute caps.
 - **On the edge**: a winner within ``EDGE`` of the ground all rounds covered, at an end that
   is not physical, is flagged: that range was still too narrow.
 """
@@ -38,8 +39,8 @@ EDGE = 0.05  # a winner this close to an end (share of the range, in its scale) 
 
 @dataclass(frozen=True)
 class Bound:
-    """One tuned constant's first range, in its scale, and the physical limits no range crosses
-    (None: none on that side)."""
+    """One tuned constant's first range, in its scale, and the limits no range crosses (None: none
+    on that side): physical, or a stated compute cap; ``why`` says which."""
 
     scale: str  # "log" or "linear"
     low: float
@@ -72,16 +73,25 @@ class Bound:
 
 
 _UNIT_STEP = "a step of the whole error is the most an average can take"
+# Not physical: the compute a candidate may spend. The passive learner's consolidation costs
+# updates x batch x hidden units per block; at these caps together a candidate's race (both
+# settings, 3.3x10^6 events) takes minutes, not the seconds of the other learners'. Measured: a
+# search without caps scored 4 passive candidate-seeds in 3.5 min on two cores in its second
+# round, about 8 a minute in its first.
+_COMPUTE = "a compute cap, not physics: the passive learner's updates x batch x units per block"
 # Per learner: constant -> its first range. Every one is "not in the source" in its module.
 SPACE: dict[str, dict[str, Bound]] = {
     "active": {"spread_scale": Bound("log", 0.1, 10.0), "goal_scale": Bound("log", 0.03, 30.0)},
     "passive": {
-        "updates_per_block": Bound("log", 5, 400, integer=True, floor=1, why="at least one update"),
+        "updates_per_block": Bound("log", 5, 400, integer=True, floor=1, ceiling=400,
+                                   why="at least one update; " + _COMPUTE),
         "replay_capacity": Bound("log", 100, 30_000, integer=True, floor=16, why="a batch's worth"),
-        "replay_batch": Bound("log", 4, 128, integer=True, floor=1, why="at least one success"),
+        "replay_batch": Bound("log", 4, 128, integer=True, floor=1, ceiling=128,
+                              why="at least one success; " + _COMPUTE),
         "learning_rate": Bound("log", 0.03, 3.0),
         "rate_decay_updates": Bound("log", 1e3, 1e7),
-        "hidden_units": Bound("log", 4, 64, integer=True, floor=1, why="at least one unit"),
+        "hidden_units": Bound("log", 4, 64, integer=True, floor=1, ceiling=64,
+                              why="at least one unit; " + _COMPUTE),
         "initial_weight_scale": Bound("log", 0.05, 2.0),
         "input_gain": Bound("log", 0.5, 16.0),
         "capture_deg": Bound("linear", 3.0, 45.0, floor=0.5, ceiling=90.0,

@@ -1,12 +1,12 @@
 """``compare-learners``: every learner of the race's registry (``race/registry``: the active, the
-passive and the reinforcement learner) on one course per seed (Fig. 8), in both settings, with the
-control that says where the gain comes from.
+passive, the reinforcement and the bandit learner) on one course per seed (Fig. 8), in both
+settings, with the control that says where the gain comes from.
 
 Per seed, one course (``race/course``): its own caregivers drawn from the population
-(``learners.people``), toys, tracker models and test for all the learners, each with the
-parameters of ``learners.*`` (the default config holds ``tune-learners``' winners). Seeds run in
-parallel processes (``--jobs``); each seed's draws are its own, so the artifact does not depend
-on the number of processes.
+(``learners.people``), toys, tracker models and test for all the learners, each with its
+module's constants overridden by the tuning's winners (``tuned.*``, ``data/learners_tuned.yaml``)
+and those by ``learners.*``. Seeds run in parallel processes (``--jobs``); each seed's draws are
+its own, so the artifact does not depend on the number of processes.
 
 - **Active** (the paper): Nico points (``episodes/robot_led``, statistical tracking), one
   (head pose 2 s after the arm stops, recorded toy position) sample per point, the subjects in
@@ -17,18 +17,22 @@ on the number of processes.
   condition), and -- mixed only, a control -- where they are (no pairing of her pose with a toy
   is then more frequent than another, ``learning/passive`` says why).
 - **Reinforcement** (``learning/reinforcement``, after Triesch et al. 2006): 10 Hz time steps
-  with one caregiver at a time (``CaregiverFrames``), the next after every ``reinforcement_session_steps``;
-  a step that decays with visits.
+  with one caregiver at a time (``CaregiverFrames``), the next after every
+  ``reinforcement_session_steps``; a step that decays with visits.
+- **Bandit** (``learning/bandit``, LinUCB): the reinforcement learner's sessions, frame for
+  frame, and its pose cells and reward, without credit over time.
 - **Settings**: ``mixed``, one learner of all caregivers; ``same``, one per caregiver on her
   experience alone (the paper's Fig. 8 setting), checkpoints counting her experience.
 - **The 2x2 control** (mixed): the RBFN and the passive learner's network, each on Nico's
-  points and on the passive learner's gaze-following labels.
+  points and on labels that differ from them only in who chose the toy (``race/control``).
 
-**Units.** Every learner's experience is counted in her gaze events (one point is one; the
-reinforcement learner's events are those its caregivers began) and in her time (each learner's
-measured event length: a point as the scene's clock counts it, a passive event as long as one of
-her caregiver-led gaze events, a reinforcement step 0.1 s). Where a curve reaches a level, per
-seed; factors per seed, never across units.
+**Units.** Every learner's experience is counted in her gaze events (one point is one; the 10 Hz
+learners' events are those its caregivers began) and in her time (each learner's measured event
+length: a point as the scene's clock counts it, a passive event as long as one of her
+caregiver-led gaze events, a 10 Hz step 0.1 s); and in the paper's (a baseline's own samples or
+steps over Nico's points plus its babbling). Where a curve reaches a level, per seed, is censored
+data: Kaplan-Meier medians over seeds and their ratios (``evaluation/censored``), never across
+units.
 """
 
 from __future__ import annotations

@@ -142,9 +142,10 @@ def test_a_winner_at_an_end_of_the_ground_searched_is_flagged_unless_the_end_is_
 
 def test_a_later_round_reaches_past_a_non_physical_end_and_looks_closer_elsewhere():
     ranges = tuning.first_ranges("passive")
-    best = {"updates_per_block": 400, "learning_rate": 0.3}  # at its top end; inside its range
+    best = {"rate_decay_updates": 1e7, "learning_rate": 0.3, "updates_per_block": 400}
     moved = tuning.next_ranges("passive", ranges, best)
-    assert moved["updates_per_block"][1] > 400 and moved["updates_per_block"][0] < 400  # centred on it
+    assert moved["rate_decay_updates"][1] > 1e7 and moved["rate_decay_updates"][0] < 1e7  # centred on it
+    assert moved["updates_per_block"][1] == 400  # its compute cap: not crossed
     low, high = moved["learning_rate"]
     assert low > ranges["learning_rate"][0] and high < ranges["learning_rate"][1]  # halved around it
     assert np.isclose(np.sqrt(low * high), 0.3)
