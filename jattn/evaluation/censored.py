@@ -19,7 +19,8 @@ taken over the seeds that arrived only (survivor bias).
   courses). Where the baseline's median is beyond its budget the factor is a lower bound, with
   the budget in its place (``at_least``). Where that is so, or in more than 2.5% of the
   resamples, the interval is one-sided (``one_sided``): "at least" the bootstrap's lower 5%, no
-  upper end. Where the active learner's median is beyond its budget there is no factor.
+  upper end. Where the active learner's median is beyond its budget there is no factor; in a
+  resample where it is, its budget stands in (the factor is at most that: the low end errs low).
 """
 
 from __future__ import annotations
@@ -143,9 +144,8 @@ def factor_summary(baseline: np.ndarray, baseline_budgets: np.ndarray, active: n
         rows = rng.integers(seeds, size=seeds)
         top_b = _median(active[rows], active_budgets[rows])
         bottom_b = _median(baseline[rows], baseline_budgets[rows])
-        if not np.isfinite(top_b):
-            ratios[draw] = 0.0  # no factor in this resample: counts toward the low end
-            continue
+        if not np.isfinite(top_b):  # the active learner needs more than its budget: the factor is at
+            top_b = np.max(active_budgets[rows])  # most the one with its budget in its place
         bounded[draw] = not np.isfinite(bottom_b)
         ratios[draw] = (np.max(baseline_budgets[rows]) if bounded[draw] else bottom_b) / top_b
     if at_least or bounded.mean() > 0.025:  # the upper end is beyond the budget: one-sided

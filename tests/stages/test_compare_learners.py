@@ -9,7 +9,7 @@ import pytest
 
 from jattn.artifacts import kinds
 from jattn.cli import main
-from jattn.config import load_config
+from jattn.config import TunedConfig, load_config
 from jattn.figures import learners_report
 from jattn.race import registry, tuning
 from jattn.race.control import CONTROLS
@@ -180,9 +180,10 @@ def _synthetic() -> dict[str, np.ndarray]:
 
 
 def _config():
+    """The ci config at levels 60-80%, 120 babbling samples, and no tuning's winners."""
     config = load_config(CI_CONFIG)
     return dataclasses.replace(config, learners=dataclasses.replace(config.learners, levels=(0.6, 0.7, 0.8)),
-                               babble=dataclasses.replace(config.babble, samples=120))
+                               babble=dataclasses.replace(config.babble, samples=120), tuned=TunedConfig())
 
 
 def test_factors_are_ratios_of_medians_in_one_unit_at_a_time_and_a_censored_baseline_says_at_least():
@@ -204,6 +205,10 @@ def test_factors_are_ratios_of_medians_in_one_unit_at_a_time_and_a_censored_base
     assert m["events_to_80_passive_mixed"]["median"] is None  # beyond the budget, not the survivors'
     np.testing.assert_allclose(m["events_to_70_active_same"]["per_seed"], [10 ** 1.5] * 3)
     assert m["tuning"] == {"digest": None, "world_matches": False}
+    config = _config()
+    tuned = dataclasses.replace(config, tuned=TunedConfig(tuning="ab" * 32, world=tuning.world_digest(config)))
+    record = compare_learners._metrics(_synthetic(), tuned)["tuning"]
+    assert record == {"digest": "ab" * 32, "world_matches": True}
 
 
 def _tuning_record() -> dict:
