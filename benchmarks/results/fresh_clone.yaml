@@ -10,16 +10,16 @@ note: each target in a fresh clone, in the order given to one run of this script
   and installing jattn
 targets:
   all:
-    wall_s: 482.7
-    reference_s: 4.09
-    in_references: 118.0
+    wall_s: 605.1
+    reference_s: 3.63
+    in_references: 166.7
     exit_code: 0
     installs: true
-    largest_process_mb: 506
+    largest_process_mb: 513
     venv_mb: 1135
-    commit: 95d9b660f7325e6a98ce4aec599b05cbbec19bea
+    commit: 7d75acd583f1f8638fc09b31f00144a9f42d6c2a
     dirty: false
-    created_utc: '2026-12-20T02:13:37Z'
+    created_utc: '2026-12-20T04:31:56Z'
   active:
     wall_s: 552.2
     exit_code: 0
@@ -28,13 +28,13 @@ targets:
     dirty: false
     created_utc: '2026-12-18T04:02:01Z'
   test:
-    wall_s: 226.2
-    reference_s: 4.29
-    in_references: 52.7
+    wall_s: 186.0
+    reference_s: 3.62
+    in_references: 51.4
     exit_code: 0
-    installs: true
-    largest_process_mb: 651
+    installs: false
+    largest_process_mb: 622
     venv_mb: 1135
-    commit: 279bf67c66f82491d3a50c156049289780cf3290
+    commit: 7d75acd583f1f8638fc09b31f00144a9f42d6c2a
     dirty: false
-    created_utc: '2026-12-20T01:48:21Z'
+    created_utc: '2026-12-20T04:35:10Z'

@@ -62,8 +62,8 @@ def factor(record: dict | None) -> str:
     if record.get("interval"):
         cell += f" [at least {shown(record['low'])}]" if record["one_sided"] else (
             f" [{shown(record['low'])}, {shown(record['high'])}]")
-    return (f"{cell} ({record['seeds_reached_baseline']}/{record['seeds']} and "
-            f"{record['seeds_reached_active']}/{record['seeds']} seeds reached it)")
+    return (f"{cell} (seeds that reached it: baseline {record['seeds_reached_baseline']}/{record['seeds']}, "
+            f"active {record['seeds_reached_active']}/{record['seeds']})")
 
 
 def run_seed(s: Sources) -> str:

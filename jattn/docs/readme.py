@@ -120,7 +120,7 @@ def fig8_block(s: Sources) -> str:
              "people; 95% bootstrap interval; \"at least\" where the baseline's median is beyond its "
              "budget). The paper: \"a factor of at least 50\", in its units (the literature's samples or "
              "time steps over its 220, babbling included); like units count her gaze events for every "
-             "learner ([docs/learners.md](docs/learners.md), *Units*).", "",
+             "learner (`docs/learners.md`, *Units*).", "",
              "| baseline, setting, level | paper | in her gaze events | in the paper's units |",
              "|---|---|---|---|"]
     for setting, level in FIG8_LEVELS:
