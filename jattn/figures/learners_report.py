@@ -182,7 +182,7 @@ def _tuning(learners: dict, tuning: dict | None) -> str:
             f"on seeds {t['seeds']}, their own people, none reported above; both settings; objective: "
             f"{t['objective']}). "
             f"{source} A winner within {100 * t['edge']:.0f}% of an end of the ground searched is flagged, "
-            "unless that end is a physical limit (its reason given).", "",
+            "unless that end is a limit, physical or a stated compute cap (its reason given).", "",
             "| learner | constant | searched | winner | at an end |", "|---|---|---|---|---|"]
     tuned = [item.name for item in registry.LEARNERS if f"best_{item.name}" in t]
     for key in tuned:
