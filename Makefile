@@ -64,10 +64,11 @@ COMMON := --config $(CONFIG) --run $(RUN)
 # and those downstream of them. The per-stage and per-figure rules, SECTION_NAMES and
 # STAGE_TARGETS come from the stage registry (jattn/registry.py) through stages.mk; after an
 # import is added or removed, `make registry` rewrites it (a test says when it is stale).
+# Defined before stages.mk is read: its rules' prerequisites expand `section` as they are read.
+section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 include stages.mk
 .DEFAULT_GOAL := all
 STAMPS := $(foreach name,$(SECTION_NAMES),$(RUNDIR)/.config/$(name).yaml)
-section = $(foreach name,$(1),$(RUNDIR)/.config/$(name).yaml)
 
 .PHONY: all test figures fig8 tune-learners active video lint bench bench-seeds bench-sweep seeds sensitivity registry clean venv \
   measurements docs-check
@@ -93,9 +94,11 @@ active: $(TARGET_active) $(FIGURES_active)
 
 # The same search of every learner's unsourced constants (tuning.seeds); its winners are written
 # to data/learners_tuned.yaml (which configs/default.yaml extends) for compare-learners, never
-# typed by hand. Not in `make all`; a file target, like active. Killed, it resumes where it
-# stopped (each candidate's curves are cached in the runs folder).
-TUNED_CONFIG := data/learners_tuned.yaml
+# typed by hand -- from the default config only: another config's search writes them beside its
+# run (runs/<run>/learners_tuned.yaml), for a config of its own to extend. Not in `make all`; a
+# file target, like active. Killed, it resumes where it stopped (each candidate's curves are
+# cached in the runs folder).
+TUNED_CONFIG := $(if $(filter configs/default.yaml,$(CONFIG)),data/learners_tuned.yaml,$(RUNDIR)/learners_tuned.yaml)
 tune-learners: $(TARGET_tune_learners)
 	$(BIN)/python -m jattn.make.tuned $(RUNDIR) $(TUNED_CONFIG)
 	$(call redraw_report_after,$(TARGET_tune_learners))
@@ -125,11 +128,12 @@ $(INSTALLED): pyproject.toml $(CONSTRAINTS)
 	  -e '.[test,cluster]'
 	touch $@
 
-# Runs when a config file (the config, or one beside it that it may extend) is newer than the
+# Runs when a config file (the config, one beside it that it may extend, the tuning's winners) is newer than the
 # stamps; a stamp whose section did not change keeps its time, so only the stages that read a
 # changed section rerun. `make -n` writes nothing: after a config edit its plan shows every stage
 # that reads any section, as it cannot know which section changed without writing the stamps.
-CONFIG_FILES := $(sort $(CONFIG) $(wildcard $(dir $(CONFIG))*.yaml))
+# The tuning's winners too: the default config extends data/learners_tuned.yaml.
+CONFIG_FILES := $(sort $(CONFIG) $(wildcard $(dir $(CONFIG))*.yaml) $(wildcard data/learners_tuned.yaml $(TUNED_CONFIG)))
 $(STAMPS) &: $(CONFIG_FILES) $(INSTALLED)
 	@$(BIN)/python -m jattn.make.stamps $(CONFIG) $(RUNDIR) $(RUN_CHECK)
 

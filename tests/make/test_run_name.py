@@ -109,3 +109,18 @@ def test_make_and_jattn_name_the_same_run_folder(tmp_path):
     assert f"babble --config {mine} --run mine" in plan.stdout
     assert "runs/mine-config" not in plan.stdout
     assert load_config(mine).run.name == "mine"
+
+
+def test_every_stage_rule_depends_on_the_config_stamps_of_its_sections():
+    """A config edit reaches make through RUNDIR/.config/<section>.yaml: each stage's rule must list
+    its sections' stamps (they vanished once, when `section` was defined after stages.mk was read,
+    and no config edit reran anything). Also the tuning's winners: their file is a config file."""
+    database = subprocess.run(["make", "-pn", "all"], cwd=ROOT, capture_output=True, text=True)
+    assert database.returncode == 0, database.stderr
+    rules = {line.split(":", 1)[0]: line for line in database.stdout.splitlines()
+             if line.startswith("runs/default/") and line.split(":", 1)[0].endswith(".npz")}
+    assert ".config/babble.yaml" in rules["runs/default/babble.npz"]
+    assert ".config/evaluate.yaml" in rules["runs/default/evaluation.npz"]
+    assert ".config/tuned.yaml" in rules["runs/default/learners.npz"]
+    config_files = next(line for line in database.stdout.splitlines() if line.startswith("CONFIG_FILES :="))
+    assert "data/learners_tuned.yaml" in config_files
