@@ -14,6 +14,8 @@ import math
 import numba
 import numpy as np
 
+from jattn.learning.reinforcement_kernel import frame_reward
+
 
 @numba.njit(cache=True)
 def _choose(pulls: np.ndarray, rewards: np.ndarray, cell: int, exploration: float, ridge: float) -> int:
@@ -39,7 +41,6 @@ def run_frames(pulls: np.ndarray, rewards: np.ndarray, levels: np.ndarray, frame
     another toy, habituation's rise per frame and what recovery keeps. Returns (cell, arm,
     looking at, reward total)."""
     exploration, ridge, reward_face, reward_interesting, reward_other, rise, keep = constants
-    face = levels.shape[0] - 1
     for frame in range(frame_cells.shape[0]):
         at_her_before = looking_at == -1
         if at_her_before:
@@ -51,16 +52,8 @@ def run_frames(pulls: np.ndarray, rewards: np.ndarray, levels: np.ndarray, frame
             target = -1
         looking_at = target
         her_attended = frame_attended[frame]
-        stimulus = face if target == -1 else target
-        if target == -1:
-            full = reward_face
-        else:
-            full = reward_interesting if target == frame_interesting[frame] else reward_other
-        fresh = 1.0 - levels[stimulus]
-        for index in range(levels.shape[0]):
-            level = levels[index]
-            levels[index] = level + (1.0 - level) * rise if index == stimulus else level * keep
-        reward = full * fresh
+        reward = frame_reward(levels, target, frame_interesting[frame], reward_face, reward_interesting,
+                              reward_other, rise, keep)
         if at_her_before:
             pulls[cell, arm] += 1
             rewards[cell, arm] += reward

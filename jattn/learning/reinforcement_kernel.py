@@ -95,6 +95,22 @@ def _softmax_action(q_row: np.ndarray, repeat: int, temperature: float, uniform:
 
 
 @numba.njit(cache=True)
+def frame_reward(levels: np.ndarray, target: int, interesting: int, reward_face: float,
+                 reward_interesting: float, reward_other: float, rise: float, keep: float) -> float:
+    """``GazeSession.step``'s reward for what Nico sees at ``target`` (-1 her face, else a toy) in a
+    frame whose interesting toy is ``interesting``, and ``Habituation.look`` on ``levels`` (K toys
+    then her face): the environment both 10 Hz learners' compiled loops share."""
+    face = levels.shape[0] - 1
+    stimulus = face if target == -1 else target
+    full = reward_face if target == -1 else reward_interesting if target == interesting else reward_other
+    fresh = 1.0 - levels[stimulus]
+    for index in range(levels.shape[0]):
+        level = levels[index]
+        levels[index] = level + (1.0 - level) * rise if index == stimulus else level * keep
+    return full * fresh
+
+
+@numba.njit(cache=True)
 def run_frames(q: np.ndarray, visits: np.ndarray, repeat: np.ndarray, levels: np.ndarray,
                frame_states: np.ndarray, frame_attended: np.ndarray, frame_interesting: np.ndarray,
                uniforms: np.ndarray, next_uniform: int, state: int, action: int, looking_at: int,
@@ -113,7 +129,6 @@ def run_frames(q: np.ndarray, visits: np.ndarray, repeat: np.ndarray, levels: np
     (learning_rate, rate_decay_visits, discount, temperature, reward_face, reward_interesting,
      reward_other, rise, keep) = constants
     actions = q.shape[1]
-    face = levels.shape[0] - 1
     weights = np.empty(actions)
     frames = min(frame_states.shape[0], uniforms.shape[0] - next_uniform)
     for frame in range(frames):
@@ -123,16 +138,8 @@ def run_frames(q: np.ndarray, visits: np.ndarray, repeat: np.ndarray, levels: np
             counters[3] += target == her_attended
         looking_at = target
         her_attended = frame_attended[frame]
-        stimulus = face if target == -1 else target
-        if target == -1:
-            full = reward_face
-        else:
-            full = reward_interesting if target == frame_interesting[frame] else reward_other
-        fresh = 1.0 - levels[stimulus]
-        for index in range(levels.shape[0]):
-            level = levels[index]
-            levels[index] = level + (1.0 - level) * rise if index == stimulus else level * keep
-        reward = full * fresh
+        reward = frame_reward(levels, target, frame_interesting[frame], reward_face, reward_interesting,
+                              reward_other, rise, keep)
         if target == -1:
             counters[0] += 1
             next_state = frame_states[frame]

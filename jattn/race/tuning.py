@@ -77,7 +77,7 @@ _UNIT_STEP = "a step of the whole error is the most an average can take"
 # updates x batch x hidden units per block; at these caps together a candidate's race (both
 # settings, 3.3x10^6 events) takes minutes, not the seconds of the other learners'. Measured: a
 # search without caps scored 4 passive candidate-seeds in 3.5 min on two cores in its second
-# round, about 8 a minute in its first.
+# round, about 100 in 20 min in its first (both beside other work on the machine).
 _COMPUTE = "a compute cap, not physics: the passive learner's updates x batch x units per block"
 # Per learner: constant -> its first range. Every one is "not in the source" in its module.
 SPACE: dict[str, dict[str, Bound]] = {

@@ -129,20 +129,23 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
             for name in tuning.LEARNERS}
         tasks = [(name, candidate, seed) for name in tuning.LEARNERS for candidate in drawn[name]
                  for seed in seeds]
-        missing = [task for task in tasks if cache.get(*task) is None]
+        scored = {index: cache.get(*task) for index, task in enumerate(tasks)}  # read once
+        missing = [index for index, result in scored.items() if result is None]
         tick(len(tasks) - len(missing))
         if missing:
-            for seed in sorted({seed for _, _, seed in missing}):
+            for seed in sorted({tasks[index][2] for index in missing}):
                 course(seed)
-            for task, result in zip(missing, Parallel(n_jobs=jobs, return_as="generator")(
-                    delayed(Leased(curves))(name, config, built[seed], candidate)
-                    for name, candidate, seed in missing), strict=True):
-                cache.put(*task, result)
+            for index, result in zip(missing, Parallel(n_jobs=jobs, return_as="generator")(
+                    delayed(Leased(curves))(tasks[index][0], config, built[tasks[index][2]], tasks[index][1])
+                    for index in missing), strict=True):
+                cache.put(*tasks[index], result)
+                scored[index] = result
                 tick()
+        in_order = iter(scored[index] for index in range(len(tasks)))  # tasks' own nesting
         for name in tuning.LEARNERS:
             for candidate in drawn[name]:
                 tried[name].append(candidate)
-                found[name].append([cache.get(name, candidate, seed) for seed in seeds])
+                found[name].append([next(in_order) for _ in seeds])
                 rounds_of[name].append(round_index)
             if round_index + 1 < settings.rounds:
                 best = tried[name][int(np.argmax(_scores(config, name, found[name])))]
