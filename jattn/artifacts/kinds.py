@@ -70,18 +70,19 @@ POINTING = Kind("pointing", 1, "point", ("run", "world", "point"), (Upstream(REA
 REACH_CURVE = Kind("reach_curve", 1, "reach-curve",
                    ("run", "world", "babble", "forward_model", "point", "curve"))
 # 3: latencies, not delays, per subject; per-episode toy records and head turns.
-HEADPOSE = Kind("headpose", 3, "collect-headpose", ("run", "world", "point", "caregiver", "collect"),
+# 4: the eyes section: her gaze read (eyes.read) and the moved-seat set (split 2).
+HEADPOSE = Kind("headpose", 4, "collect-headpose", ("run", "world", "point", "caregiver", "collect", "eyes"),
                 (Upstream(POINTING, to_run=False), Upstream(REACH_MODEL)))
 RBFN = Kind("rbfn", 1, "train-rbfn", ("run", "rbfn"), (Upstream(HEADPOSE),))
-# 2: the closed loop read by the mixed network too.
+# 2: the closed loop read by the mixed network too. 3: every protocol per network input, moved seat.
 EVALUATION = Kind(
-    "evaluation", 2, "evaluate",
+    "evaluation", 3, "evaluate",
     # collect: the closed loop's Nico finds each caregiver's face as collection does.
-    ("run", "world", "point", "caregiver", "collect", "rbfn", "evaluate"),
+    ("run", "world", "point", "caregiver", "collect", "eyes", "rbfn", "evaluate"),
     # The Bayes bound and the closed loop re-enact the caregivers: with the model the data came
     # from, or not at all. The protocols retrain with the networks' own procedure. Samples
     # imported from a file (import-headpose) have no simulated Nico behind them.
-    (Upstream(HEADPOSE, ("world", "caregiver")), Upstream(RBFN, ("rbfn",)),
+    (Upstream(HEADPOSE, ("world", "caregiver", "eyes")), Upstream(RBFN, ("rbfn",)),
      Upstream(REACH_MODEL, required=False), Upstream(POINTING, to_run=False, required=False),
      Upstream(BABBLE, to_run=False, required=False)))
 # The learners' worlds: every section that makes Nico, her people and their tracking.

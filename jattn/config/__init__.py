@@ -7,7 +7,7 @@ overrides are applied to the raw mapping before validation, so they are
 checked exactly like file values.
 
 The modules: ``fields`` (``bounded``, the field with bounds, and ``INT64``), the sections
-by what they configure (``world``, ``caregiver``, ``reaching``, ``attention``), ``schema``
+by what they configure (``world``, ``caregiver``, ``eyes``, ``reaching``, ``attention``), ``schema``
 (``Config`` and the checks across keys) and ``loader`` (``load_config``). Every name is
 importable from here.
 """
@@ -23,6 +23,7 @@ from jattn.config.attention import (
     TuningConfig,
 )
 from jattn.config.caregiver import CaregiverConfig, PopulationConfig, SubjectConfig
+from jattn.config.eyes import EyesConfig, FoveaConfig
 from jattn.config.fields import INT64, bounded
 from jattn.config.loader import load_config
 from jattn.config.reaching import (
@@ -49,7 +50,8 @@ from jattn.core.names import RUN_NAME, RUN_NAME_RULE
 __all__ = [
     "INT64", "RUN_NAME", "RUN_NAME_RULE",
     "ActiveConfig", "BabbleConfig", "BabbleRangesConfig", "CameraConfig", "CaregiverConfig", "ChoiceConfig",
-    "CollectConfig", "Config", "ControllerConfig", "CurveConfig", "EvaluateConfig", "ForwardModelConfig",
+    "CollectConfig", "Config", "ControllerConfig", "CurveConfig", "EvaluateConfig", "EyesConfig", "FoveaConfig",
+    "ForwardModelConfig",
     "GazeConfig", "HandMarkerConfig", "LearnersConfig", "PointConfig", "PopulationConfig", "RbfnConfig",
     "RenderConfig", "RunConfig", "SubjectConfig", "TableConfig", "ToyConfig", "TunedConfig", "TuningConfig",
     "WorldConfig",

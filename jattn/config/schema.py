@@ -18,6 +18,7 @@ from jattn.config.attention import (
     TuningConfig,
 )
 from jattn.config.caregiver import CaregiverConfig
+from jattn.config.eyes import EyesConfig
 from jattn.config.reaching import BabbleConfig, CurveConfig, ForwardModelConfig, PointConfig
 from jattn.config.world import RenderConfig, RunConfig, WorldConfig
 from jattn.core.errors import InputError
@@ -34,6 +35,7 @@ class Config:
     curve: CurveConfig = field(default_factory=CurveConfig)
     caregiver: CaregiverConfig = field(default_factory=CaregiverConfig)
     collect: CollectConfig = field(default_factory=CollectConfig)
+    eyes: EyesConfig = field(default_factory=EyesConfig)
     rbfn: RbfnConfig = field(default_factory=RbfnConfig)
     evaluate: EvaluateConfig = field(default_factory=EvaluateConfig)
     learners: LearnersConfig = field(default_factory=LearnersConfig)
@@ -79,5 +81,15 @@ def check_together(config: Config, path: Path) -> None:
     low, high = config.point.far_distance_m
     if not low < high:
         problems.append(f"point.far_distance_m must be an increasing pair, got [{low:g}, {high:g}]")
+    eyes = config.eyes
+    if eyes.read and (collect.perception != "rendered" or collect.extraction != "fixed"):
+        problems.append("eyes.read reads her eyes in rendered foveal images at the fixed extraction frame: it "
+                        "needs collect.perception: rendered and collect.extraction: fixed")
+    if eyes.read and (collect.toy_choice != "uniform" or collect.stop != "fixed"):
+        problems.append("eyes.read runs the paper's protocol: it needs collect.toy_choice: uniform and "
+                        "collect.stop: fixed")
+    if not eyes.moved_seat_m[0] <= eyes.moved_seat_m[1]:
+        problems.append(f"eyes.moved_seat_m must be a pair [low, high] with low <= high, got "
+                        f"{list(eyes.moved_seat_m)}")
     if problems:
         raise InputError(f"{path}: {problems[0]}")

@@ -10,7 +10,7 @@ stage's single stream, ``generator(seed, "train-rbfn")``, is named where it is d
   reinforcement learner's): they stay as they are, for the same draws.
 - ``ActiveStreams``: ``jattn active``'s (and ``PointAndRead-v0``'s).
 - ``CollectStreams``: ``collect-headpose``'s, per caregiver (and the films' walk through it).
-- ``camera_exposure``, ``reach_curve_seed``, ``evaluate_repeat``, ``closed_loop_trials``,
+- ``camera_exposure``, ``reach_curve_seed``, ``evaluate_repeat``, ``input_networks``, ``closed_loop_trials``,
   ``closed_loop_film``.
 """
 
@@ -175,6 +175,14 @@ class CollectStreams(_Streams):
         """``collect.toy_choice``'s own draws with caregiver ``index``."""
         return self._named(f"toy-choice/{index}")
 
+    def moved_seat(self, index: int) -> np.random.Generator:
+        """Where caregiver ``index`` sits for the moved-seat set (``eyes.moved_seat_samples``)."""
+        return self._named(f"moved-seat/{index}")
+
+    def moved_tracker(self, index: int) -> np.random.Generator:
+        """The statistical tracker's calibration and noise on caregiver ``index`` at her moved seat."""
+        return self._named(f"moved-seat/tracker/{index}")
+
 
 def camera_exposure(camera_seed: tuple[int, str], frame: int) -> np.random.Generator:
     """The sensor noise of one 10 Hz frame of a scene whose camera was seeded with ``camera_seed``."""
@@ -195,6 +203,12 @@ def reach_curve_seed(seed: int, index: int) -> tuple[np.random.Generator, tuple[
 def evaluate_repeat(seed: int, repeat: int) -> np.random.Generator:
     """``evaluate``'s ``repeat``-th resplit of the samples."""
     return generator(seed, f"evaluate/repeat-{repeat}")
+
+
+def input_networks(seed: int, kind: str) -> np.random.Generator:
+    """``evaluate``'s per-caregiver networks for the closed loop with network input ``kind``
+    (``eyes.read``; the head's are train-rbfn's)."""
+    return generator(seed, f"evaluate/input-networks/{kind}")
 
 
 def closed_loop_trials(seed: int, index: int) -> tuple[np.random.Generator, tuple[int, str]]:

@@ -8,8 +8,10 @@ import numpy as np
 
 from jattn.config import CollectConfig, SubjectConfig
 from jattn.core.errors import InputError
+from jattn.perception.eye_gaze import eye_contact_offsets
 from jattn.robot.robot import Robot
 from jattn.world.caregiver import CaregiverBody
+from jattn.world.gaze_shift import eye_contact
 from jattn.world.nico.model import Gaze
 
 
@@ -58,4 +60,29 @@ def engage(robot: Robot, person: CaregiverBody, head_m: np.ndarray, collect: Col
                          f"(her head at {np.round(head_m, 3).tolist()} m, caregiver.head_centre_m "
                          "plus the subject's seat_offset_m); seat her in front of Nico")
     fixed = collect.rest_speed_deg_s if collect.stillness == "fixed" else float("nan")  # else: learned
-    return Audience(person, head_m, robot.eyes_centre_m(), face, subject, index, fixed)
+    audience = Audience(person, head_m, robot.eyes_centre_m(), face, subject, index, fixed)
+    if person.has_eyes:
+        meet_her_eyes(robot, audience)
+    return audience
+
+
+EYE_CONTACT_FRAMES = 10  # 1 s of mutual gaze
+
+
+def meet_her_eyes(robot: Robot, audience: Audience, frames: int = EYE_CONTACT_FRAMES) -> None:
+    """Eye contact: as Nico engages her she looks it in the eye, so it knows where her eyes point
+    and learns what its eye model gets wrong about them (``perception.eye_gaze.eye_contact_offsets``:
+    the gaze reader's one-point calibration, which any model-based gaze tracker needs). Off the
+    scene's clock: the camera noise of everything after is the same with her eyes read or not."""
+    robot.look_at(audience.face_m)
+    to_nico = audience.eyes_m - audience.head_m
+    to_nico = to_nico / np.linalg.norm(to_nico)
+    readings = []
+    with robot.scene.aside():
+        robot.face.eye_offsets = {}
+        for _ in range(frames):
+            audience.person.face(to_nico, eye_contact(audience.head_m, to_nico, audience.eyes_m).eyes[0])
+            if np.all(np.isfinite(robot.track_head())):
+                readings.append(robot.face.read_gaze(looked_at_m=robot.eyes_centre_m()))
+            robot.scene.frame()
+    robot.face.eye_offsets = eye_contact_offsets([r for r in readings if r.found])

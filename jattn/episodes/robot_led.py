@@ -26,6 +26,9 @@ from jattn.perception.locate import Sighting
 from jattn.perception.tracker_model import TrackerModel
 from jattn.robot.robot import Robot
 from jattn.world import subjects as behaviour
+from jattn.world.gaze_shift import episode_gaze
+
+READ_OFFSETS = (0, 1, -1, 2, -2)  # frames around the extraction frame, nearest first
 
 
 @dataclass(frozen=True)
@@ -48,21 +51,33 @@ class Episode:
     delay_estimated_s: float
     turn_s: float  # her main head turn (scoring only)
     peak_speed_deg_s: float
+    # With her eyes read (eyes.read), else None: her gaze as Nico read it and its ray's start
+    # (T, 3 each; NaN where not read: only around the extraction frame), and the truth beside it.
+    gaze: np.ndarray | None = None
+    gaze_origin_m: np.ndarray | None = None
+    gaze_truth: np.ndarray | None = None
+    gaze_origin_truth_m: np.ndarray | None = None
 
     def pose_at(self, when_s: float) -> np.ndarray:
         """The tracked pose at the frame nearest ``when_s`` (``tracked_pose_at``)."""
         return tracked_pose_at(self.tracked, when_s)
 
 
+def tracked_frame_at(tracked: np.ndarray, when_s: float) -> int | None:
+    """The frame (of T, 3 at 10 Hz) nearest ``when_s`` with a tracked pose, within 0.2 s; None if none."""
+    frame = int(round(when_s / FRAME_S))
+    for offset in READ_OFFSETS:
+        k = frame + offset
+        if 0 <= k < len(tracked) and np.all(np.isfinite(tracked[k])):
+            return k
+    return None
+
+
 def tracked_pose_at(tracked: np.ndarray, when_s: float) -> np.ndarray:
     """The tracked pose (T, 3 at 10 Hz) at the frame nearest ``when_s``: the nearest tracked frame
     within 0.2 s, NaN if none -- how Nico reads her head pose a delay after the arm stops."""
-    frame = int(round(when_s / FRAME_S))
-    for offset in (0, 1, -1, 2, -2):
-        k = frame + offset
-        if 0 <= k < len(tracked) and np.all(np.isfinite(tracked[k])):
-            return tracked[k]
-    return np.full(3, np.nan)
+    frame = tracked_frame_at(tracked, when_s)
+    return np.full(3, np.nan) if frame is None else tracked[frame]
 
 
 def her_choice_after(episode: Episode, audience: Audience, table: Table, settings: CollectConfig,
@@ -129,6 +144,14 @@ def point_for(robot: Robot, audience: Audience, table: Table, rng: np.random.Gen
                               complete_s + settings.after_point_s, rng)
     tracked = np.full_like(truth.directions, np.nan)
     watching = truth.times_s >= settings.look_at_toy_s  # before: Nico looks at the toy, not at her
+    her_gaze = read = None
+    if audience.person.has_eyes:
+        her_gaze = episode_gaze(truth.plan, audience.subject.style, start_s, truth.times_s, truth.directions,
+                                audience.head_m, audience.eyes_m, table.true_m[attended])
+        read = np.full((len(truth.times_s), 2, 3), np.nan)  # gaze, its origin
+        extraction = int(round((complete_s + settings.extraction_delay_s) / FRAME_S))
+        reading = np.zeros(len(truth.times_s), dtype=bool)
+        reading[[extraction + k for k in READ_OFFSETS if 0 <= extraction + k < len(reading)]] = True
     # The scene's clock runs through every frame of the episode, whatever is rendered in it, so
     # that the camera's noise in a frame is the same with or without a watcher (or rendering).
     scene = robot.scene
@@ -145,12 +168,17 @@ def point_for(robot: Robot, audience: Audience, table: Table, rng: np.random.Gen
             robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[frame], start_s, retract_s, settings))
 
         def show(frame: int, tracked_now: np.ndarray) -> bool:
+            if read is not None and reading[frame] and watching[frame] and track \
+                    and np.all(np.isfinite(tracked_now[frame])):
+                gaze = robot.face.read_gaze()
+                if gaze.found:
+                    read[frame] = gaze.direction, gaze.origin_m
             if watcher is not None:
                 watcher.frame(robot, frame, bool(watching[frame]), tracked_now[frame])
             return False
 
         tracked = follow(robot, audience.person, truth.directions, frames=frames, tracking=watching & track,
-                         before=pose, after=show)
+                         eyes=None if her_gaze is None else her_gaze.eyes, before=pose, after=show)
         if not track:  # the scene as the last frame leaves it
             robot.pose_arm(arm_pose(arm.joint_angles, rest, truth.times_s[-1], start_s, retract_s, settings))
             audience.person.face(truth.directions[-1])
@@ -160,9 +188,11 @@ def point_for(robot: Robot, audience: Audience, table: Table, rng: np.random.Gen
         scene.advance(len(truth.times_s))
     estimated = estimate_delay(truth.times_s, tracked, start_s, complete_s, audience.rest_speed_deg_s,
                                settings.box_filter_frames, jittery=settings.stillness == "learned")
+    gaze = (None,) * 4 if her_gaze is None else (read[:, 0], read[:, 1], her_gaze.directions,
+                                                  her_gaze.origins_m)
     return Episode(audience.index, split, toy, attended, toy_m, sighting.seen, truth.times_s,
                    tracked, truth.directions, start_s, complete_s, retract_s, truth.delay_s, estimated,
-                   truth.turn_s, truth.peak_speed_deg_s)
+                   truth.turn_s, truth.peak_speed_deg_s, *gaze)
 
 
 def arm_pose(trajectory: np.ndarray, rest: np.ndarray, now: float, start_s: float, retract_s: float,

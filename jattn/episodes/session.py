@@ -14,11 +14,12 @@ seed and reach model give the same episodes.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from joblib import Parallel, delayed
 
+from jattn.artifacts.headpose import MOVED_SEAT
 from jattn.config import Config, SubjectConfig
 from jattn.core.cores import Leased
 from jattn.core.errors import InputError
@@ -54,6 +55,7 @@ class Session:
     still_speeds_deg_s: list[np.ndarray] = field(default_factory=list)  # what it learned that from
     choices: dict[str, dict] = field(default_factory=dict)  # collect.toy_choice's record per caregiver
     face_searches: int = 0
+    moved_seats_m: list[np.ndarray] = field(default_factory=list)  # NaN: no moved-seat set
 
 
 def subjects_for(config: Config, only: list[str] | None, rng: np.random.Generator
@@ -102,6 +104,7 @@ def visit(config: Config, reach_model_arrays: dict[str, np.ndarray], only: list[
         if one.choice is not None:
             session.choices[name] = one.choice
         session.face_searches += one.face_searches
+        session.moved_seats_m.append(one.moved_seat_m)
         progress(len(session.episodes), total)
     return session
 
@@ -128,6 +131,7 @@ class _Visit:
     still_speeds_deg_s: np.ndarray
     choice: dict | None
     face_searches: int
+    moved_seat_m: np.ndarray  # her head centre in the moved-seat set (NaN: none)
 
 
 def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table: Table, index: int,
@@ -140,7 +144,8 @@ def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table:
     with Scene(config.world, gui=gui, camera_seed=streams.subject_camera(index)) as scene:
         robot = Robot(scene, config.point, Arm.from_arrays(reach_model_arrays))
         robot.pose_arm(np.zeros(6))
-        person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m))
+        person = scene.add_caregiver(np.asarray(config.caregiver.head_centre_m),
+                                     fovea=config.eyes.fovea if config.eyes.read else None)
         audience = engage(robot, person, behaviour.seat(config.caregiver, subject), settings, subject, index)
         seat_m, eyes_m = audience.head_m, audience.eyes_m
         statistical, calibration = None, []
@@ -165,8 +170,36 @@ def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table:
         for _ in range(mixed_count):  # the mixed test set: toys at random, whatever the policy
             episodes.append(point(robot, audience, table, rng, settings, config.caregiver, split=1,
                                   statistical=statistical))
+        moved_m = np.full(3, np.nan)
+        if config.eyes.moved_seat_samples:  # last, so that every draw before is as without them
+            moved_m, moved, moved_statistical = _sit_elsewhere(config, robot, audience, table, index,
+                                                               statistical)
+            episodes += [point(robot, moved, table, rng, settings, config.caregiver, split=MOVED_SEAT,
+                               statistical=moved_statistical) for _ in range(config.eyes.moved_seat_samples)]
         return _Visit(episodes, seat_m, eyes_m, calibration, audience.rest_speed_deg_s,
-                      audience.still_speeds_deg_s, choice, robot.face.searches)
+                      audience.still_speeds_deg_s, choice, robot.face.searches, moved_m)
+
+
+def _sit_elsewhere(config: Config, robot: Robot, audience: Audience, table: Table, index: int, statistical
+                   ) -> tuple[np.ndarray, Audience, tuple[TrackerModel, np.random.Generator] | None]:
+    """"Allow the users to move freely": she sits elsewhere, her head moved ``eyes.moved_seat_m``
+    (a distance and a direction drawn from a stream of its own: sideways or back, never nearer),
+    and Nico engages her there -- and, in the statistical mode, calibrates its tracker there.
+    Her new head centre, the audience there and its statistical tracker."""
+    streams = CollectStreams(config.run.seed)
+    rng = streams.moved_seat(index)
+    low, high = config.eyes.moved_seat_m
+    distance, heading = rng.uniform(low, high), rng.uniform(0.0, np.pi)
+    head_m = audience.head_m + distance * np.array([np.cos(heading), 0.0, np.sin(heading)])
+    moved = engage(robot, audience.person, head_m, config.collect, audience.subject, index)
+    moved = replace(moved, rest_speed_deg_s=audience.rest_speed_deg_s,
+                    still_speeds_deg_s=audience.still_speeds_deg_s)
+    if statistical is not None:
+        noise = streams.moved_tracker(index)
+        tracker, _, _ = calibrate(robot, moved, table, config.collect.calibration_frames,
+                                  config.collect.calibration_neighbours, noise)
+        statistical = (tracker, noise)
+    return head_m, moved, statistical
 
 
 def _choose_and_point(robot: Robot, audience: Audience, table: Table, config: Config, rng: np.random.Generator,

@@ -16,7 +16,7 @@ from jattn.world.caregiver import CaregiverBody
 
 
 def follow(robot: Robot, person: CaregiverBody, directions: np.ndarray, *, look_at_m: np.ndarray | None = None,
-           frames: np.ndarray | None = None, tracking: np.ndarray | None = None,
+           frames: np.ndarray | None = None, tracking: np.ndarray | None = None, eyes: np.ndarray | None = None,
            before: Callable[[int], None] | None = None,
            after: Callable[[int, np.ndarray], bool] | None = None) -> np.ndarray:
     """Her head turned to each of ``directions`` (T, 3) in turn, a frame each; what Nico's
@@ -26,6 +26,7 @@ def follow(robot: Robot, person: CaregiverBody, directions: np.ndarray, *, look_
         look_at_m: first look at her face there (else Nico looks where it looks).
         frames: the frames to show, in order (default all of them).
         tracking: (T,) the frames Nico tracks her in (default every frame shown).
+        eyes: (T, 2, 3) where her eyes look (when drawn; default ahead in her head).
         before: called with each frame before her head is turned (e.g. to pose the arm).
         after: called with each frame and the poses tracked so far (T, 3) before the frame ends;
             True stops the loop once this frame has ended.
@@ -36,7 +37,7 @@ def follow(robot: Robot, person: CaregiverBody, directions: np.ndarray, *, look_
     for frame in range(len(directions)) if frames is None else frames:
         if before is not None:
             before(frame)
-        person.face(directions[frame])
+        person.face(directions[frame], None if eyes is None else eyes[frame])
         if tracking is None or tracking[frame]:
             tracked[frame] = robot.track_head()
         stop = after(frame, tracked) if after is not None else False

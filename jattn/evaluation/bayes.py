@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import logsumexp
 
-from jattn.artifacts.headpose import extraction_frame
+from jattn.artifacts.headpose import MOVED_SEAT, extraction_frame
 from jattn.config import CaregiverConfig
 from jattn.core.timing import FRAME_S
 from jattn.world import subjects as behaviour
@@ -78,7 +78,8 @@ def bayes_accuracy(arrays: dict[str, np.ndarray], caregiver: CaregiverConfig, dr
     subjects = []
     for k in range(len(arrays["subject_names"])):
         responses = _Responses(arrays, caregiver, k)
-        rows = np.flatnonzero(arrays["sample_valid"] & (arrays["subject"] == k))
+        at_her_seat = arrays["split"] != MOVED_SEAT
+        rows = np.flatnonzero(arrays["sample_valid"] & (arrays["subject"] == k) & at_her_seat)
         subjects.append(_Draws(
             [responses.draw(np.full(draws, toy), rng) for toy in range(toys)],
             _labelled(responses, toys, test_poses, rng), _labelled(responses, toys, test_poses, rng),
@@ -138,7 +139,7 @@ class _Responses:
         self.extraction_s = float(arrays["extraction_s"][0])
         self.start_s, self.complete_s = arrays["start_s"], arrays["complete_s"]
         self.attended = arrays["attended_toy"]
-        mine = arrays["subject"] == k
+        mine = (arrays["subject"] == k) & (arrays["split"] != MOVED_SEAT)  # at her seat
         # Per label, this subject's episodes with it (any of theirs if none): their arm timing
         # and the toy the person read from the arm.
         self.rows = []

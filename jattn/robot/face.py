@@ -15,18 +15,27 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from jattn.core.eyes import cyclopean_m
 from jattn.perception.blobs import may_show_as
 from jattn.perception.camera import PinholeCamera
+from jattn.perception.eye_gaze import GazeReading, Offsets, head_centre_m, read_gaze
 from jattn.perception.headpose import MARKER_HUES, WINDOW_PX, HeadPose, estimate_head_pose, find_headset
 from jattn.perception.stereo import triangulate
+from jattn.world.caregiver import head_rotation
 from jattn.world.scene import Scene
 
 EYES = ("left", "right")
 MAX_STEREO_ERROR_PX = 3.0  # a left/right match worse than this is not the same headset
+# A foveal window holding both her eyes (~40 px apart at 1 m through a 20 deg, 240-row camera).
+FOVEA_WINDOW_PX = (96, 40)
 
 
 def _shows_a_marker(rgb: tuple[float, ...]) -> bool:
     return any(may_show_as(rgb, hue) for hue in MARKER_HUES)
+
+
+def _fovea_size(scene: Scene) -> tuple[int, int]:
+    return scene.fovea_size_px
 
 
 @dataclass
@@ -53,6 +62,7 @@ class FaceTracker:
         self.windows: dict[str, _Window] = {}
         self.searches = 0
         self.looks: dict[str, Look] = {}
+        self.eye_offsets: Offsets = {}  # her eyes as read at eye contact, less where they pointed
 
     def lose(self) -> None:
         """Nico looked away: its windows no longer show her."""
@@ -107,3 +117,27 @@ class FaceTracker:
             return np.full(3, np.nan)
         mean = np.mean(found, axis=0)
         return mean / np.linalg.norm(mean)
+
+    def read_gaze(self, looked_at_m: np.ndarray | None = None) -> GazeReading:
+        """Her gaze this frame, from the foveal camera beside each eye that tracked her head: a
+        window around where that eye's head pose puts her eyes (``perception/eye_gaze.py``), less
+        the ``eye_offsets`` of her eye contact. ``looked_at_m``: where she looks (Nico's eyes, at
+        eye contact), for ``perception.eye_gaze.eye_contact_offsets``."""
+        images = {}
+        for side, look in self.looks.items():
+            if not look.pose.found:
+                continue
+            full = PinholeCamera.of_view(self.scene.fovea_view(side, (0, 0), _fovea_size(self.scene)))
+            centre = head_centre_m(look.pose.direction, look.pose.headset_m)
+            (uv,), _ = full.project(cyclopean_m(centre, head_rotation(look.pose.direction))[None])
+            (width, height), (w, h) = _fovea_size(self.scene), FOVEA_WINDOW_PX
+            corner = (int(np.clip(round(uv[0]) - w // 2, 0, width - w)),
+                      int(np.clip(round(uv[1]) - h // 2, 0, height - h)))
+            view = self.scene.fovea_view(side, corner, FOVEA_WINDOW_PX)
+            images[side] = (self.scene.render_fovea(view), PinholeCamera.of_view(view))
+        if not images:
+            return GazeReading(None, reason="head not tracked")
+        poses = [look.pose for look in self.looks.values() if look.pose.found]
+        direction = np.mean([pose.direction for pose in poses], axis=0)
+        headset = np.mean([pose.headset_m for pose in poses], axis=0)
+        return read_gaze(images, direction / np.linalg.norm(direction), headset, self.eye_offsets, looked_at_m)

@@ -36,6 +36,7 @@ from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
 from jattn.core.timing import FRAME_S
 from jattn.episodes.audience import Table
+from jattn.episodes.gaze_samples import gaze_metrics, gaze_samples
 from jattn.episodes.robot_led import Episode
 from jattn.episodes.session import visit
 from jattn.world import subjects as behaviour
@@ -72,6 +73,14 @@ def run(config: Config, reach_model: Artifact, only: list[str] | None = None, gu
     arrays.update(behaviour.subjects_to_arrays(session.people))
     arrays.update({"subject_seat_m": np.array(session.seats_m), "subject_nico_eyes_m": np.array(session.eyes_m),
                    "toy_true_m": session.table.true_m, "toy_perceived_m": session.toys_perceived_m})
+    if config.eyes.moved_seat_samples:
+        arrays["subject_moved_seat_m"] = np.array(session.moved_seats_m)
+        metrics["moved_seat_shift_m"] = {name: float(np.linalg.norm(moved - seat)) for name, moved, seat
+                                         in zip(people, session.moved_seats_m, session.seats_m, strict=True)}
+    if config.eyes.read:
+        gaze = gaze_samples(session.episodes, arrays["extraction_s"])
+        arrays.update(gaze)
+        metrics["gaze"] = gaze_metrics(gaze, arrays, people, config)
     return arrays, metrics
 
 

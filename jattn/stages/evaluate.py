@@ -21,7 +21,7 @@ import time
 import numpy as np
 from joblib import Parallel, delayed
 
-from jattn.artifacts.headpose import Samples, extraction_frame, mixed_training_rows
+from jattn.artifacts.headpose import INPUTS, Samples, extraction_frame, mixed_training_rows
 from jattn.artifacts.rbfn import MIXED
 from jattn.artifacts.store import Artifact
 from jattn.config import Config
@@ -30,13 +30,15 @@ from jattn.core.errors import InputError
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
 from jattn.core.seeding import generator
-from jattn.core.streams import evaluate_repeat
+from jattn.core.streams import evaluate_repeat, input_networks
 from jattn.evaluation import closed_loop
 from jattn.evaluation.bayes import bayes_accuracy
+from jattn.evaluation.closed_loop import input_suffix
 from jattn.evaluation.intervals import percentile_interval, wilson_interval
 from jattn.evaluation.peers import PEERS, fit_peer
 from jattn.evaluation.protocols import check_sizes, same_subject_split
 from jattn.learning.attention import networks_from_arrays, predict_toy, train_on
+from jattn.learning.rbfn import RBFNetworkRegressor
 
 METHODS = ("rbfn", *PEERS)
 PROTOCOLS = ("same_subject", "cross_subject", "mixed")
@@ -48,13 +50,19 @@ def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifac
         jobs: int | None = None, progress: Progress = no_progress) -> tuple[dict[str, np.ndarray], dict]:
     settings = config.evaluate
     jobs = jobs or min(2, os.cpu_count() or 1)
-    samples = Samples.from_arrays(headpose.arrays)
+    # With her gaze read, every input is scored on the samples all of them can read.
+    inputs = INPUTS if config.eyes.read and "gaze_pose" in headpose.arrays else ("head",)
+    samples = Samples.from_arrays(headpose.arrays, common=len(inputs) > 1)
     check_sizes(samples, settings.same_subject_train, settings.same_subject_test,
                 config.rbfn.mixed_train_samples)
     subjects = len(samples.subject_names)
-    steps = settings.repeats + 1 + settings.closed_loop_trials * subjects
+    steps = settings.repeats * len(inputs) + 1 + settings.closed_loop_trials * subjects
     began = time.perf_counter()
     arrays = _protocols(config, samples, jobs, lambda done: progress(done, steps))
+    for k, kind in enumerate(inputs[1:], start=1):
+        other = Samples.from_arrays(headpose.arrays, kind, common=True)
+        scored = _protocols(config, other, jobs, lambda done, k=k: progress(k * settings.repeats + done, steps))
+        arrays.update({_suffixed(name, kind): values for name, values in scored.items()})
     protocols_s = time.perf_counter() - began
 
     from_file = headpose.metrics.get("source") == "file"  # import-headpose: no simulator behind it
@@ -77,7 +85,7 @@ def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifac
             arrays[f"bayes{suffix}_same_subject"] = bayes[noise].same_subject
             arrays[f"bayes{suffix}_mixed"] = np.array(bayes[noise].mixed)
             arrays[f"bayes{suffix}_cross_subject"] = bayes[noise].cross_subject  # [trained on, tested on]
-    progress(settings.repeats + 1, steps)
+    progress(settings.repeats * len(inputs) + 1, steps)
 
     networks = networks_from_arrays(rbfn.arrays)
     test = samples.mixed_test_rows()
@@ -88,10 +96,13 @@ def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifac
     began_loop = time.perf_counter()
     trials = [] if from_file else closed_loop.run(
         config, headpose.arrays, networks, reach_model.arrays, settings.closed_loop_trials, jobs,
-        lambda done, _total: progress(settings.repeats + 1 + done, steps))
+        lambda done, _total: progress(settings.repeats * len(inputs) + 1 + done, steps),
+        {kind: _own_networks(config, headpose.arrays, kind) for kind in inputs[1:]})
     arrays.update(closed_loop.summarise(trials))
     loop_s = time.perf_counter() - began_loop
     metrics = _metrics(arrays, samples, protocols_s, loop_s)
+    if len(inputs) > 1 or "accuracy_moved_seat" in arrays:
+        metrics["by_input"] = {kind: _by_input(arrays, kind) for kind in inputs}
     if from_file:
         for protocol in PROTOCOLS:
             metrics[f"{protocol}_accuracy_vs_attended"] = None
@@ -99,6 +110,15 @@ def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifac
     else:
         metrics["extraction_shortfall_deg_by_subject"] = _shortfall_deg(headpose.arrays)
     return arrays, metrics
+
+
+def _own_networks(config: Config, arrays: dict[str, np.ndarray], kind: str) -> dict[str, RBFNetworkRegressor]:
+    """Each caregiver's network for input ``kind``, by train-rbfn's procedure on her own set (the
+    samples every input can read): the closed loop's networks beside train-rbfn's head ones."""
+    samples = Samples.from_arrays(arrays, kind, common=True)
+    rng = input_networks(config.run.seed, kind)
+    return {name: train_on(samples, samples.own_rows(k), config.rbfn, rng).network
+            for k, name in enumerate(samples.subject_names)}
 
 
 def _mean(values: np.ndarray) -> float:
@@ -151,6 +171,10 @@ def _repeat(config: Config, samples: Samples, r: int) -> dict[str, np.ndarray]:
         scores[f"cross_subject{scored}"] = np.full((methods, subjects, subjects), np.nan)
         scores[f"mixed{scored}"] = np.zeros(methods)
     own = [samples.own_rows(k) for k in range(subjects)]
+    moved = [samples.moved_seat_rows(k) for k in range(subjects)]
+    if any(len(rows) for rows in moved):  # she sat elsewhere: her own network on those points
+        for scored in ("", "_vs_attended"):
+            scores[f"moved_seat{scored}"] = np.full((methods, subjects), np.nan)
     rng = evaluate_repeat(config.run.seed, r)
     for k in range(subjects):
         train, test = same_subject_split(samples, k, settings.same_subject_train,
@@ -160,6 +184,8 @@ def _repeat(config: Config, samples: Samples, r: int) -> dict[str, np.ndarray]:
             for other in range(subjects):
                 if other != k:
                     _score(scores, "cross_subject", (m, k, other), predict, samples, own[other])
+            if len(moved[k]):
+                _score(scores, "moved_seat", (m, k), predict, samples, moved[k])
     train = mixed_training_rows(samples, config.rbfn.mixed_train_samples, rng)
     test = rng.choice(samples.mixed_test_rows(), size=len(samples.mixed_test_rows()))
     for m, predict in enumerate(_classifiers(config, samples, train, rng)):
@@ -187,6 +213,37 @@ def per_repeat(arrays: dict[str, np.ndarray], protocol: str, scored: str = "") -
     """(repeats, methods) accuracies of a protocol: subjects (pairs) averaged per repeat."""
     values = arrays[f"accuracy_{protocol}{scored}"]
     return np.nanmean(values.reshape(*values.shape[:2], -1), axis=2)
+
+
+def _suffixed(name: str, kind: str) -> str:
+    """An accuracy array's name for input ``kind``: ``accuracy_<protocol><suffix>[_vs_attended]``."""
+    attended = "_vs_attended"
+    if name.endswith(attended):
+        return f"{name[:-len(attended)]}{input_suffix(kind)}{attended}"
+    return f"{name}{input_suffix(kind)}"
+
+
+def _by_input(arrays: dict[str, np.ndarray], kind: str) -> dict:
+    """Each protocol's accuracy (RBFN, then each peer) with its central 95% over repeats, for one input."""
+    summary = {}
+    for protocol in (*PROTOCOLS, "moved_seat"):
+        key = f"{protocol}{input_suffix(kind)}"
+        if f"accuracy_{key}" not in arrays:
+            continue
+        accuracy = per_repeat(arrays, key)
+        summary[protocol] = {}
+        for m, method in enumerate(METHODS):
+            low, high = percentile_interval(accuracy[:, m])
+            summary[protocol][method] = {"accuracy": float(accuracy[:, m].mean()), "ci_low": low,
+                                         "ci_high": high}
+        summary[protocol]["rbfn_vs_attended"] = float(per_repeat(arrays, key, "_vs_attended")[:, 0].mean())
+    selected = arrays.get(f"loop_selected{input_suffix(kind)}")
+    if selected is not None and len(selected):
+        hits = selected == arrays["loop_looked_at"]
+        low, high = wilson_interval(int(hits.sum()), len(hits))
+        summary["closed_loop"] = {"rbfn": {"accuracy": float(hits.mean()), "ci_low": low, "ci_high": high},
+                                  "unread_rate": float(np.mean(selected < 0))}
+    return summary
 
 
 def _metrics(arrays, samples: Samples, protocols_s: float, loop_s: float) -> dict:

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from jattn.config import WorldConfig
+from jattn.config import FoveaConfig, WorldConfig
 from jattn.core.streams import camera_exposure
 from jattn.core.timing import FRAME_S
 from jattn.world import culling, furniture, sensor
@@ -82,6 +82,7 @@ class Scene:
         self._culler: culling.Culler | None = None  # the visual shapes (``sought_view``, ``render_her``)
         self._alone: int | None = None  # a client where she sits alone (``render_her``)
         self._arms_set: dict[str, np.ndarray] = {}  # each arm's angles as last set (rad)
+        self._fovea: tuple[np.ndarray, int, int] | None = None  # foveal cameras: projection, size
 
     def __enter__(self) -> Scene:
         self._p, self._client = connect(self.gui)
@@ -156,11 +157,19 @@ class Scene:
             self._p.resetJointState(self.robot, self._joints[spec.name], angle,
                                     physicsClientId=self._client)
 
-    def add_caregiver(self, head_centre_m: np.ndarray) -> CaregiverBody:
+    def add_caregiver(self, head_centre_m: np.ndarray, fovea: FoveaConfig | None = None) -> CaregiverBody:
         """Seat the caregiver across the table (only the joint-attention phase has one); she sits
-        in a client of her own too, posed with this one's (``render_her``)."""
+        in a client of her own too, posed with this one's (``render_her``). With ``fovea`` (the
+        ``eyes.fovea`` section) her eyes are drawn and Nico's foveal cameras exist
+        (``fovea_view``)."""
         _, self._alone = connect(False)
-        self.caregiver = CaregiverBody(self._p, (self._client, self._alone), head_centre_m)
+        self.caregiver = CaregiverBody(self._p, (self._client, self._alone), head_centre_m,
+                                       eyes=fovea is not None)
+        if fovea is not None:
+            cam = self.config.camera
+            flat = self._p.computeProjectionMatrixFOV(fovea.vfov_deg, fovea.width_px / fovea.height_px,
+                                                      cam.near_m, cam.far_m, physicsClientId=self._client)
+            self._fovea = (_gl_matrix(flat), fovea.width_px, fovea.height_px)
         self._culler.add("hers", culling.shapes_of(self._p, self._client, self.caregiver.bodies(self._client)))
         return self.caregiver
 
@@ -255,18 +264,40 @@ class Scene:
         An off-axis projection renders just that window, pixel for pixel what cropping the
         full image would give, at a fraction of the cost (for tracking a face at 10 Hz).
         """
+        return _window(self.eye_view(side), corner_uv, size_px)
+
+    def fovea_view(self, side: str, corner_uv: tuple[int, int], size_px: tuple[int, int]) -> EyeView:
+        """A window of the foveal camera beside eye ``side``: the same pinhole model at the
+        peripheral camera's place and orientation (a foveal camera mounted beside it, parallel,
+        a few millimetres away: its parallax at her ~1 m is left out), with the ``eyes.fovea``
+        field of view and resolution."""
+        if self._fovea is None:
+            raise ValueError("this scene has no foveal cameras: add_caregiver(..., fovea=...)")
+        projection, width, height = self._fovea
         full = self.eye_view(side)
+        return _window(EyeView(full.view_gl, projection, width, height), corner_uv, size_px)
+
+    @property
+    def fovea_size_px(self) -> tuple[int, int]:
+        """The foveal cameras' whole image (w, h)."""
+        if self._fovea is None:
+            raise ValueError("this scene has no foveal cameras: add_caregiver(..., fovea=...)")
+        return self._fovea[1], self._fovea[2]
+
+    def render_fovea(self, view: EyeView) -> np.ndarray:
+        """``render_view`` of a foveal window, in her client alone when nothing else can reach it
+        (the window's rays checked against the others' boxes in the peripheral image, which holds
+        the same rays), else in the scene's."""
+        projection, full_w, full_h = self._fovea
         cam = self.config.camera
-        (u0, v0), (w, h) = corner_uv, size_px
-        scale_x, scale_y = w / cam.width_px, h / cam.height_px
-        centre_x = 2 * u0 / cam.width_px - 1 + scale_x
-        centre_y = 1 - 2 * v0 / cam.height_px - scale_y
-        projection = full.projection_gl.copy()
-        projection[0, 0] /= scale_x
-        projection[0, 2] = (projection[0, 2] + centre_x) / scale_x
-        projection[1, 1] /= scale_y
-        projection[1, 2] = (projection[1, 2] + centre_y) / scale_y
-        return EyeView(full.view_gl, projection, w, h, (u0, v0))
+        # Pixels from the centre, foveal -> peripheral: the ratio of the two focal lengths.
+        scale = (self._projection_gl[1, 1] * cam.height_px) / (projection[1, 1] * full_h)
+        (u0, v0), (w, h) = view.corner_uv, (view.width_px, view.height_px)
+        left, top = cam.width_px / 2 + (u0 - full_w / 2) * scale, cam.height_px / 2 + (v0 - full_h / 2) * scale
+        window = (int(np.floor(left)) - 1, int(np.floor(top)) - 1, int(np.ceil(left + w * scale)) + 1,
+                  int(np.ceil(top + h * scale)) + 1)
+        reached = self._alone is None or self._culler.reached_by_others(view.view_gl, window)
+        return self.render_view(view, self._client if reached else self._alone)
 
     def render_view(self, view: EyeView, client: int | None = None) -> np.ndarray:
         """What one eye (or a window of it) sees now, through the camera sensor: RGB (H, W, 3)
@@ -366,6 +397,21 @@ class Scene:
                                       linkIndexB=other, physicsClientId=self._client):
                     return True
         return False
+
+
+def _window(full: EyeView, corner_uv: tuple[int, int], size_px: tuple[int, int]) -> EyeView:
+    """The window of ``full`` (a whole image's view) with top-left pixel ``corner_uv`` and
+    ``size_px`` (w, h): an off-axis projection of just those pixels."""
+    (u0, v0), (w, h) = corner_uv, size_px
+    scale_x, scale_y = w / full.width_px, h / full.height_px
+    centre_x = 2 * u0 / full.width_px - 1 + scale_x
+    centre_y = 1 - 2 * v0 / full.height_px - scale_y
+    projection = full.projection_gl.copy()
+    projection[0, 0] /= scale_x
+    projection[0, 2] = (projection[0, 2] + centre_x) / scale_x
+    projection[1, 1] /= scale_y
+    projection[1, 2] = (projection[1, 2] + centre_y) / scale_y
+    return EyeView(full.view_gl, projection, w, h, (u0, v0))
 
 
 def _padded(view: EyeView, margin_px: int) -> EyeView:

@@ -71,6 +71,7 @@ class Episode:
     rest_s: float  # her head comes to rest on the toy
     turn_s: float  # duration of her main turn (the largest towards the toy)
     peak_speed_deg_s: float  # its peak angular speed
+    plan: HeadPlan | None = None  # what the directions were drawn from (her eyes follow it)
 
 
 def generate_subjects(settings: CaregiverConfig, count: int,
@@ -284,7 +285,7 @@ def episode(settings: CaregiverConfig, subject: SubjectConfig, head_m: np.ndarra
     plan = plan_response(settings, subject, head_m, eyes_m, toy_m, start_s, complete_s, rng)
     times = np.arange(0.0, end_s + 1e-9, FRAME_S)
     return Episode(times, plan.directions_at(times), toy, plan.delay_s, plan.onset_s, plan.rest_s,
-                   plan.main_turn.duration_s, plan.peak_speed_deg_s)
+                   plan.main_turn.duration_s, plan.peak_speed_deg_s, plan)
 
 
 def _min_jerk(s: np.ndarray) -> np.ndarray:
