@@ -4,8 +4,8 @@ SECTION_NAMES := run world babble forward_model point curve caregiver collect ey
 STAGE_TARGETS := $(RUNDIR)/babble.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointing.npz \
   $(RUNDIR)/figures/fig2.png $(RUNDIR)/reach_curve.npz $(RUNDIR)/figures/reach_curve.png \
   $(RUNDIR)/headpose.npz $(RUNDIR)/figures/fig4.png $(RUNDIR)/rbfn.npz $(RUNDIR)/figures/fig6.png \
-  $(RUNDIR)/evaluation.npz $(RUNDIR)/figures/fig7.png $(RUNDIR)/report.md $(RUNDIR)/learners.npz \
-  $(RUNDIR)/figures/fig8.png $(RUNDIR)/figures/observer.png
+  $(RUNDIR)/evaluation.npz $(RUNDIR)/figures/fig7.png $(RUNDIR)/figures/inputs.png $(RUNDIR)/report.md \
+  $(RUNDIR)/learners.npz $(RUNDIR)/figures/fig8.png $(RUNDIR)/figures/observer.png
 # What every rule runs: the CLI, a stage's execution, the registry, the config.
 SOURCES_cli := jattn/__init__.py jattn/artifacts/__init__.py jattn/artifacts/digests.py \
   jattn/artifacts/kinds.py jattn/artifacts/provenance.py jattn/artifacts/run_folder.py \
@@ -139,7 +139,7 @@ $(RUNDIR)/figures/fig6.png: $(RUNDIR)/rbfn.npz $(SOURCES_draw_train_rbfn)
 	$(JATTN) draw train-rbfn $(COMMON)
 
 # evaluate: The paper's protocols with peers and the Bayes bound, the closed loop; Fig. 7, report.md.
-# Also writes figures/fig7.png, report.md.
+# Also writes figures/fig7.png, figures/inputs.png, report.md.
 TARGET_evaluate := $(RUNDIR)/evaluation.npz
 SOURCES_evaluate := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/artifacts/rbfn.py jattn/core/eyes.py \
   jattn/core/geometry.py jattn/core/headset.py jattn/core/seeding.py jattn/core/shares.py \
@@ -161,31 +161,31 @@ $(RUNDIR)/evaluation.npz: $(RUNDIR)/headpose.npz $(RUNDIR)/rbfn.npz $(RUNDIR)/re
 	$(JATTN) evaluate $(COMMON)
 
 # evaluate's figures, drawn again alone when their code changed, and after learners, which they also read.
-FIGURES_evaluate := $(RUNDIR)/figures/fig7.png $(RUNDIR)/report.md
+FIGURES_evaluate := $(RUNDIR)/figures/fig7.png $(RUNDIR)/figures/inputs.png $(RUNDIR)/report.md
 SOURCES_draw_evaluate := $(SOURCES_cli) data/earlier_world.yaml data/noiseless_world.yaml data/paper.yaml \
   jattn/artifacts/headpose.py jattn/artifacts/rbfn.py jattn/core/eyes.py jattn/core/geometry.py \
   jattn/core/headset.py jattn/core/seeding.py jattn/core/shares.py jattn/core/streams.py \
   jattn/core/timing.py jattn/episodes/__init__.py jattn/episodes/audience.py jattn/episodes/calibration.py \
   jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
   jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py jattn/figures/__init__.py \
-  jattn/figures/active_report.py jattn/figures/attention.py jattn/figures/learners_report.py \
-  jattn/figures/plots.py jattn/figures/report.py jattn/figures/social_delay.py jattn/figures/sweep_report.py \
-  jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
-  jattn/learning/bandit.py jattn/learning/bandit_kernel.py jattn/learning/forward_model.py \
-  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/passive_kernel.py \
-  jattn/learning/pose_grid.py jattn/learning/rbfn.py jattn/learning/reaching.py \
-  jattn/learning/reinforcement.py jattn/learning/reinforcement_kernel.py jattn/learning/social_delay.py \
-  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
-  jattn/perception/eye_gaze.py jattn/perception/headpose.py jattn/perception/locate.py \
-  jattn/perception/nearest.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/race/__init__.py jattn/race/course.py jattn/race/learner.py jattn/race/learners/__init__.py \
-  jattn/race/learners/active.py jattn/race/learners/bandit.py jattn/race/learners/passive.py \
-  jattn/race/learners/reinforcement.py jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py \
-  jattn/robot/gaze.py jattn/robot/robot.py jattn/world/caregiver.py jattn/world/culling.py \
-  jattn/world/frames.py jattn/world/furniture.py jattn/world/gaze_shift.py jattn/world/nico/__init__.py \
-  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
-  jattn/world/sway.py
-$(RUNDIR)/figures/fig7.png $(RUNDIR)/report.md &: $(RUNDIR)/evaluation.npz $(RUNDIR)/learners.npz $(SOURCES_draw_evaluate)
+  jattn/figures/active_report.py jattn/figures/attention.py jattn/figures/inputs.py \
+  jattn/figures/learners_report.py jattn/figures/plots.py jattn/figures/report.py \
+  jattn/figures/social_delay.py jattn/figures/sweep_report.py jattn/figures/text.py \
+  jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py jattn/learning/bandit.py \
+  jattn/learning/bandit_kernel.py jattn/learning/forward_model.py jattn/learning/gaze_session.py \
+  jattn/learning/passive.py jattn/learning/passive_kernel.py jattn/learning/pose_grid.py \
+  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
+  jattn/learning/reinforcement_kernel.py jattn/learning/social_delay.py jattn/perception/__init__.py \
+  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/eye_gaze.py \
+  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/nearest.py \
+  jattn/perception/stereo.py jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/course.py \
+  jattn/race/learner.py jattn/race/learners/__init__.py jattn/race/learners/active.py \
+  jattn/race/learners/bandit.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
+  jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
+  jattn/robot/robot.py jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py \
+  jattn/world/furniture.py jattn/world/gaze_shift.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
+  jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+$(RUNDIR)/figures/fig7.png $(RUNDIR)/figures/inputs.png $(RUNDIR)/report.md &: $(RUNDIR)/evaluation.npz $(RUNDIR)/learners.npz $(SOURCES_draw_evaluate)
 	$(JATTN) draw evaluate $(COMMON)
 
 # tune-learners: The same random search of every learner's unsourced parameters, on seeds the comparison does not report.

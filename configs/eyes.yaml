@@ -6,6 +6,12 @@ extends: default.yaml
 run:
   name: eyes
 
+collect:
+  # Nico cannot read her eyes when she looks steeply down at the near toys (her face turned from
+  # it: ~30% of M's samples, the head mover's): 150 points each leave every caregiver the
+  # protocols' 80 + 20 samples that every input can read (docs/eyes.md).
+  samples_per_subject: 150
+
 eyes:
   read: true
   moved_seat_samples: 20   # per caregiver: she sits 10-30 cm elsewhere (eyes.moved_seat_m)

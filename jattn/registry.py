@@ -194,6 +194,7 @@ STAGES: tuple[Stage, ...] = (
                           "2, or 1 on one core); the same artifact whatever the number.", int, minimum=1,
                           keyword="jobs"),),
           figures=(Figure("jattn.figures.attention:draw_evaluation", ("figures/fig7.png",)),
+                   Figure("jattn.figures.inputs:draw", ("figures/inputs.png",)),
                    Figure("jattn.figures.report:draw", ("report.md",), after=(LEARNERS,))),
           summary=("same_subject_accuracy", "cross_subject_accuracy", "mixed_accuracy",
                    "same_subject_accuracy_bayes", "mixed_accuracy_bayes", "mixed_misclassified",

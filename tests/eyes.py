@@ -1,7 +1,8 @@
 """Test helpers: what Nico's eyes see in a scene, without a whole Robot."""
 
 from jattn.perception.camera import PinholeCamera
-from jattn.world.scene import EyeView, Scene
+from jattn.world.scene import Scene
+from jattn.world.views import EyeView
 
 
 def camera_of(view: EyeView) -> PinholeCamera:

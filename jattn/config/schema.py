@@ -82,9 +82,9 @@ def check_together(config: Config, path: Path) -> None:
     if not low < high:
         problems.append(f"point.far_distance_m must be an increasing pair, got [{low:g}, {high:g}]")
     eyes = config.eyes
-    if eyes.read and (collect.perception != "rendered" or collect.extraction != "fixed"):
-        problems.append("eyes.read reads her eyes in rendered foveal images at the fixed extraction frame: it "
-                        "needs collect.perception: rendered and collect.extraction: fixed")
+    if eyes.read and collect.extraction != "fixed":
+        problems.append("eyes.read reads her eyes around the fixed extraction frame: it needs "
+                        "collect.extraction: fixed")
     if eyes.read and (collect.toy_choice != "uniform" or collect.stop != "fixed"):
         problems.append("eyes.read runs the paper's protocol: it needs collect.toy_choice: uniform and "
                         "collect.stop: fixed")

@@ -10,8 +10,8 @@ stage's single stream, ``generator(seed, "train-rbfn")``, is named where it is d
   reinforcement learner's): they stay as they are, for the same draws.
 - ``ActiveStreams``: ``jattn active``'s (and ``PointAndRead-v0``'s).
 - ``CollectStreams``: ``collect-headpose``'s, per caregiver (and the films' walk through it).
-- ``camera_exposure``, ``reach_curve_seed``, ``evaluate_repeat``, ``input_networks``, ``closed_loop_trials``,
-  ``closed_loop_film``.
+- ``camera_exposure``, ``reach_curve_seed``, ``evaluate_repeat``, ``bayes_references``,
+  ``input_networks``, ``closed_loop_trials``, ``closed_loop_film``.
 """
 
 from __future__ import annotations
@@ -175,6 +175,14 @@ class CollectStreams(_Streams):
         """``collect.toy_choice``'s own draws with caregiver ``index``."""
         return self._named(f"toy-choice/{index}")
 
+    def gaze_tracker(self, index: int) -> np.random.Generator:
+        """The statistical mode's gaze-reading calibration and noise on caregiver ``index`` (eyes.read)."""
+        return self._named(f"gaze-tracker/{index}")
+
+    def moved_gaze_tracker(self, index: int) -> np.random.Generator:
+        """The same at her moved seat."""
+        return self._named(f"moved-seat/gaze-tracker/{index}")
+
     def moved_seat(self, index: int) -> np.random.Generator:
         """Where caregiver ``index`` sits for the moved-seat set (``eyes.moved_seat_samples``)."""
         return self._named(f"moved-seat/{index}")
@@ -203,6 +211,11 @@ def reach_curve_seed(seed: int, index: int) -> tuple[np.random.Generator, tuple[
 def evaluate_repeat(seed: int, repeat: int) -> np.random.Generator:
     """``evaluate``'s ``repeat``-th resplit of the samples."""
     return generator(seed, f"evaluate/repeat-{repeat}")
+
+
+def bayes_references(seed: int, kind: str) -> np.random.Generator:
+    """``evaluate``'s Bayes references for network input ``kind`` (the head's, the stream it always had)."""
+    return generator(seed, "evaluate/bayes" if kind == "head" else f"evaluate/bayes/{kind}")
 
 
 def input_networks(seed: int, kind: str) -> np.random.Generator:

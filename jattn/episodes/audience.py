@@ -9,6 +9,7 @@ import numpy as np
 from jattn.config import CollectConfig, SubjectConfig
 from jattn.core.errors import InputError
 from jattn.perception.eye_gaze import eye_contact_offsets
+from jattn.perception.tracker_model import GazeModel
 from jattn.robot.robot import Robot
 from jattn.world.caregiver import CaregiverBody
 from jattn.world.gaze_shift import eye_contact
@@ -27,6 +28,8 @@ class Audience:
     # (``episodes/stillness``); NaN until it has watched her (collect.stillness: learned).
     rest_speed_deg_s: float = float("nan")
     still_speeds_deg_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    # The statistical mode with her eyes read: the gaze reading's model and its own noise.
+    gaze_model: tuple[GazeModel, np.random.Generator] | None = None
 
 
 @dataclass(frozen=True)

@@ -16,14 +16,16 @@ import numpy as np
 from jattn.core.geometry import slerp, unit
 from jattn.episodes.audience import Audience, Table
 from jattn.episodes.tracking import follow
-from jattn.perception.tracker_model import TrackerModel
+from jattn.perception.tracker_model import GazeModel, TrackerModel
 from jattn.robot.robot import Robot
+from jattn.world.gaze_shift import gaze_of
 
 TABLE_MARGIN_M = 0.15  # table targets reach this far past the outermost toys
 TOY_SHARE = 0.8  # of the sweeps aim at a toy
 TOY_SPREAD_M = 0.02  # sd of a toy sweep's aim around the toy
 SWEEP_SHARES = np.linspace(0.0, 1.1, 12)  # out to a little past the toy (head movers overshoot) ...
 SWEEP = np.concatenate([SWEEP_SHARES, SWEEP_SHARES[-2:0:-1]])  # ... and back: 22 frames
+GAZE_HEAD_SHARES = (0.3, 1.0)  # the head's share of a gaze shift: non-movers to all-head (Fuller 1992)
 
 
 def calibration_directions(audience: Audience, table: Table, frames: int,
@@ -53,3 +55,34 @@ def calibrate(robot: Robot, audience: Audience, table: Table, frames: int, neigh
         tracked = follow(robot, audience.person, truth)
     audience.person.face(robot.eyes_centre_m() - audience.head_m)  # back to looking at Nico
     return TrackerModel.fit(truth, tracked, neighbours, rng=rng), truth, tracked
+
+
+def calibrate_gaze(robot: Robot, audience: Audience, table: Table, frames: int, neighbours: int,
+                   rng: np.random.Generator) -> tuple[GazeModel, np.ndarray, np.ndarray]:
+    """The statistical mode's model of Nico's gaze reading: her head and eyes turned together as in
+    her responses -- sweeps toward toys and table points in which her gaze goes a share of the
+    way and her head a share of that (drawn per sweep from ``GAZE_HEAD_SHARES``), her eyes on the
+    point between (the VOR's) -- her head tracked and her eyes read from Nico's own images each
+    frame. The fitted model, her true gaze directions and what Nico read (NaN: not read)."""
+    truth_gaze, read, origins_true, origins_read = [], [], [], []
+    to_nico = unit(audience.eyes_m - audience.head_m)
+    toys = np.asarray(table.true_m)
+    robot.look_at(audience.face_m)
+    with robot.scene.aside():
+        while len(truth_gaze) < frames:
+            target = toys[rng.integers(len(toys))] + rng.normal(0, TOY_SPREAD_M, 3) * [1, 0, 1]
+            head_share = rng.uniform(*GAZE_HEAD_SHARES)
+            for share in np.clip(SWEEP + rng.uniform(-0.02, 0.02, len(SWEEP)), 0.0, 1.0):
+                head = slerp(to_nico, unit(target - audience.head_m), share * head_share)
+                gaze = gaze_of(audience.head_m, head[None], np.array([share]), audience.eyes_m, target)
+                audience.person.face(head, gaze.eyes[0])
+                reading = robot.face.read_gaze() if np.all(np.isfinite(robot.track_head())) else None
+                found = reading is not None and reading.found
+                truth_gaze.append(gaze.directions[0])
+                origins_true.append(gaze.origins_m[0])
+                read.append(reading.direction if found else np.full(3, np.nan))
+                origins_read.append(reading.origin_m if found else np.full(3, np.nan))
+                robot.scene.frame()
+    audience.person.face(to_nico)
+    arrays = [np.array(values[:frames]) for values in (truth_gaze, read, origins_true, origins_read)]
+    return GazeModel.fit(*arrays, neighbours, rng=rng), arrays[0], arrays[1]

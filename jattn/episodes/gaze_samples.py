@@ -30,6 +30,11 @@ def gaze_samples(episodes: list[Episode], extraction_s: np.ndarray) -> dict[str,
                                                                    episode.gaze_origin_truth_m[frame])
         rows["head_true_at_sample"][row] = episode.truth[frame]
     rows["gaze_valid"] = np.all(np.isfinite(rows["gaze_pose"]), axis=1)
+    # The traces at 10 Hz beside the head's (NaN where not read: Nico reads her eyes only around
+    # the extraction frame), for the reading's frame-to-frame jitter.
+    for name, field in (("tracked_gaze", "gaze"), ("tracked_gaze_origin_m", "gaze_origin_m"),
+                        ("true_gaze", "gaze_truth"), ("true_gaze_origin_m", "gaze_origin_truth_m")):
+        rows[name] = np.concatenate([getattr(episode, field) for episode in episodes])
     return rows
 
 

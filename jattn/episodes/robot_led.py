@@ -186,6 +186,11 @@ def point_for(robot: Robot, audience: Audience, table: Table, rng: np.random.Gen
         tracker, noise = statistical
         tracked[watching] = tracker.observe(truth.directions[watching], noise)
         scene.advance(len(truth.times_s))
+        if read is not None and audience.gaze_model is not None:
+            model, gaze_noise = audience.gaze_model
+            frames = reading & watching & np.all(np.isfinite(tracked), axis=1)
+            read[frames, 0], read[frames, 1] = model.observe(her_gaze.directions[frames],
+                                                             her_gaze.origins_m[frames], gaze_noise)
     estimated = estimate_delay(truth.times_s, tracked, start_s, complete_s, audience.rest_speed_deg_s,
                                settings.box_filter_frames, jittery=settings.stillness == "learned")
     gaze = (None,) * 4 if her_gaze is None else (read[:, 0], read[:, 1], her_gaze.directions,

@@ -27,7 +27,7 @@ from jattn.core.progress import Progress, no_progress
 from jattn.core.shares import even_shares
 from jattn.core.streams import CollectStreams
 from jattn.episodes.audience import Audience, Table, engage
-from jattn.episodes.calibration import calibrate
+from jattn.episodes.calibration import calibrate, calibrate_gaze
 from jattn.episodes.robot_led import Episode, point_for
 from jattn.episodes.stillness import watch_still
 from jattn.learning.toy_choice import collect
@@ -157,6 +157,8 @@ def _visit_one(config: Config, reach_model_arrays: dict[str, np.ndarray], table:
                                                 settings.calibration_neighbours, noise)
             statistical = (tracker, noise)
             calibration.append((index, truth, tracked, tracker))
+            if config.eyes.read:
+                audience = _calibrate_gaze(config, robot, audience, table, streams.gaze_tracker(index))
         # Her sway while she sits still, from a generator of its own: the session's draws
         # (toys, responses) stay those of a robot with a fixed threshold.
         still_rng = streams.still(index)
@@ -199,7 +201,18 @@ def _sit_elsewhere(config: Config, robot: Robot, audience: Audience, table: Tabl
         tracker, _, _ = calibrate(robot, moved, table, config.collect.calibration_frames,
                                   config.collect.calibration_neighbours, noise)
         statistical = (tracker, noise)
+        if config.eyes.read:
+            moved = _calibrate_gaze(config, robot, moved, table, streams.moved_gaze_tracker(index))
     return head_m, moved, statistical
+
+
+def _calibrate_gaze(config: Config, robot: Robot, audience: Audience, table: Table,
+                    noise: np.random.Generator) -> Audience:
+    """``audience`` with the statistical mode's model of Nico's gaze reading for her, fitted on
+    ``eyes.calibration_frames`` rendered frames, and its noise (``noise``, its own stream)."""
+    model, _, _ = calibrate_gaze(robot, audience, table, config.eyes.calibration_frames,
+                                 config.collect.calibration_neighbours, noise)
+    return replace(audience, gaze_model=(model, noise))
 
 
 def _choose_and_point(robot: Robot, audience: Audience, table: Table, config: Config, rng: np.random.Generator,

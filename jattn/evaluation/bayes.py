@@ -40,13 +40,16 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import logsumexp
 
-from jattn.artifacts.headpose import MOVED_SEAT, extraction_frame
+from jattn.artifacts.headpose import MOVED_SEAT, extraction_frame, network_input, ray_point, toy_plane_y
 from jattn.config import CaregiverConfig
 from jattn.core.timing import FRAME_S
 from jattn.world import subjects as behaviour
 from jattn.world import sway
+from jattn.world.gaze_shift import episode_gaze
 
 BANDWIDTHS_RAD = (0.002, 0.005, 0.01, 0.02)  # 0.1-1.1 deg
+BANDWIDTHS_M = (0.002, 0.005, 0.01, 0.02, 0.05)  # the ray input's: where her gaze meets the table
+STILL_RAY_M = 0.001  # a gaze whose table point moves less than this between frames is fixating
 
 NOISES = ("jitter", "error")
 
@@ -67,25 +70,28 @@ class _Draws:
     means: list[np.ndarray]  # per toy (draws, 3)
     validation: tuple[np.ndarray, np.ndarray]  # labels, poses
     test: tuple[np.ndarray, np.ndarray]
-    noise_rad: dict[str, float]  # per noise model, per axis
+    noise_rad: dict[str, float]  # per noise model, per axis (m for the ray input)
 
 
 def bayes_accuracy(arrays: dict[str, np.ndarray], caregiver: CaregiverConfig, draws: int,
-                   test_poses: int, rng: np.random.Generator) -> dict[str, Bayes]:
+                   test_poses: int, rng: np.random.Generator, kind: str = "head") -> dict[str, Bayes]:
     """The Bayes-optimal accuracies with tracking noise ``"jitter"`` (the bound) and
-    ``"error"`` (the model), from one set of simulated responses."""
+    ``"error"`` (the model), from one set of simulated responses, for the network input ``kind``
+    (``artifacts.headpose.INPUTS``: with her eyes read, her gaze or its table point drawn from
+    the same responses, with the gaze reading's noise)."""
     toys = len(arrays["toy_true_m"])
     subjects = []
     for k in range(len(arrays["subject_names"])):
-        responses = _Responses(arrays, caregiver, k)
+        responses = _Responses(arrays, caregiver, k, kind)
         at_her_seat = arrays["split"] != MOVED_SEAT
         rows = np.flatnonzero(arrays["sample_valid"] & (arrays["subject"] == k) & at_her_seat)
         subjects.append(_Draws(
             [responses.draw(np.full(draws, toy), rng) for toy in range(toys)],
             _labelled(responses, toys, test_poses, rng), _labelled(responses, toys, test_poses, rng),
-            {"jitter": _jitter_rad(arrays, rows, sway.still_step_deg(caregiver)),
-             "error": _error_rad(arrays, rows)}))
-    return {noise: _score(subjects, noise, rng) for noise in NOISES}
+            {"jitter": _jitter(arrays, rows, sway.still_step_deg(caregiver), kind),
+             "error": _error(arrays, rows, kind)}))
+    bandwidths = BANDWIDTHS_M if kind == "ray" else BANDWIDTHS_RAD
+    return {noise: _score(subjects, noise, rng, bandwidths, unit=kind != "ray") for noise in NOISES}
 
 
 def _labelled(responses, toys: int, count: int, rng) -> tuple[np.ndarray, np.ndarray]:
@@ -93,20 +99,21 @@ def _labelled(responses, toys: int, count: int, rng) -> tuple[np.ndarray, np.nda
     return labels, responses.draw(labels, rng)
 
 
-def _score(subjects: list[_Draws], noise: str, rng: np.random.Generator) -> Bayes:
+def _score(subjects: list[_Draws], noise: str, rng: np.random.Generator,
+           bandwidths: tuple[float, ...] = BANDWIDTHS_RAD, unit: bool = True) -> Bayes:
     models = []
     for draws in subjects:
         sigma = draws.noise_rad[noise]
-        labels, poses = _add_noise(draws.validation, sigma, rng)
+        labels, poses = _add_noise(draws.validation, sigma, rng, unit)
         density = _Density(poses, draws.means)
-        widths = [max(h, sigma) for h in BANDWIDTHS_RAD]  # never narrower than the noise
+        widths = [max(h, sigma) for h in bandwidths]  # never narrower than the noise
         # Widths the noise floor made equal are scored once (argmax keeps the first of a tie).
         accuracy = {h: np.mean(np.argmax(density.log_likelihood(h), axis=1) == labels) for h in set(widths)}
         models.append((draws.means, widths[int(np.argmax([accuracy[h] for h in widths]))]))
     count = len(subjects)
     same, cross, mixed_hits, mixed_count = np.zeros(count), np.full((count, count), np.nan), 0, 0
     for k, draws in enumerate(subjects):
-        labels, poses = _add_noise(draws.test, draws.noise_rad[noise], rng)
+        labels, poses = _add_noise(draws.test, draws.noise_rad[noise], rng, unit)
         per_model = [_Density(poses, means).log_likelihood(h) for means, h in models]
         for a, log_likelihood in enumerate(per_model):
             hits = np.mean(np.argmax(log_likelihood, axis=1) == labels)
@@ -122,17 +129,18 @@ def _score(subjects: list[_Draws], noise: str, rng: np.random.Generator) -> Baye
 
 
 def _add_noise(labelled: tuple[np.ndarray, np.ndarray], sigma_rad: float,
-               rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+               rng: np.random.Generator, unit: bool = True) -> tuple[np.ndarray, np.ndarray]:
     labels, means = labelled
     noisy = means + rng.normal(0.0, sigma_rad, size=means.shape)
-    return labels, noisy / np.linalg.norm(noisy, axis=1, keepdims=True)
+    return labels, noisy / np.linalg.norm(noisy, axis=1, keepdims=True) if unit else noisy
 
 
 class _Responses:
     """Noise-free extracted head poses of one subject, drawn from the subject model."""
 
-    def __init__(self, arrays: dict[str, np.ndarray], caregiver: CaregiverConfig, k: int):
-        self.caregiver = caregiver
+    def __init__(self, arrays: dict[str, np.ndarray], caregiver: CaregiverConfig, k: int, kind: str = "head"):
+        self.caregiver, self.kind = caregiver, kind
+        self.plane_y = toy_plane_y(arrays["toy_perceived_m"])
         self.subject = behaviour.subject_from_arrays(arrays, k)
         self.seat, self.eyes = arrays["subject_seat_m"][k], arrays["subject_nico_eyes_m"][k]
         self.toys_true = arrays["toy_true_m"]
@@ -156,9 +164,55 @@ class _Responses:
             start, complete = float(self.start_s[row]), float(self.complete_s[row])
             plan = behaviour.plan_response(self.caregiver, self.subject, self.seat, self.eyes,
                                            self.toys_true[attended], start, complete, rng)
-            when = round((complete + self.extraction_s) / FRAME_S) * FRAME_S  # on the 10 Hz clock
-            poses[i] = plan.directions_at(np.array([when]))[0]
+            when = np.array([round((complete + self.extraction_s) / FRAME_S) * FRAME_S])  # on the 10 Hz clock
+            poses[i] = plan.directions_at(when)[0]
+            if self.kind != "head":
+                gaze = episode_gaze(plan, self.subject.style, start, when, poses[i][None], self.seat, self.eyes,
+                                    self.toys_true[attended])
+                poses[i] = (gaze.directions[0] if self.kind == "head+eyes"
+                            else ray_point(gaze.origins_m, gaze.directions, self.plane_y)[0])
         return poses
+
+
+def _traces(arrays, kind: str) -> tuple[np.ndarray, np.ndarray]:
+    """The input ``kind`` at every 10 Hz frame: as Nico read it and true (NaN where not read)."""
+    if kind == "head":
+        return arrays["tracked_head_pose"], arrays["true_head_pose"]
+    if kind == "head+eyes":
+        return arrays["tracked_gaze"], arrays["true_gaze"]
+    plane = toy_plane_y(arrays["toy_perceived_m"])
+    return (ray_point(arrays["tracked_gaze_origin_m"], arrays["tracked_gaze"], plane),
+            ray_point(arrays["true_gaze_origin_m"], arrays["true_gaze"], plane))
+
+
+def _jitter(arrays, rows: np.ndarray, still_step_deg: float, kind: str) -> float:
+    """``_jitter_rad`` for the input ``kind``: how its reading's error changes between frames while
+    what it reads holds still (her gaze fixating, for the gaze inputs)."""
+    if kind == "head":
+        return _jitter_rad(arrays, rows, still_step_deg)
+    tracked, truth = _traces(arrays, kind)
+    starts, changes = arrays["frame_start"], []
+    for row in rows:
+        frames = np.arange(starts[row] + 1, starts[row + 1])
+        moved = np.linalg.norm(truth[frames] - truth[frames - 1], axis=1)
+        still = moved < (STILL_RAY_M if kind == "ray" else np.radians(still_step_deg))
+        steady = frames[still & np.all(np.isfinite(tracked[frames]) & np.isfinite(tracked[frames - 1]), axis=1)]
+        changes.append((tracked[steady] - truth[steady]) - (tracked[steady - 1] - truth[steady - 1]))
+    change = np.concatenate(changes) if changes else np.zeros((0, 3))
+    return float(np.sqrt(np.mean(np.sum(change**2, axis=1)) / 4)) if len(change) else 1e-3
+
+
+def _error(arrays, rows: np.ndarray, kind: str) -> float:
+    """``_error_rad`` for the input ``kind``: its reading's whole error at the samples, per axis."""
+    if kind == "head":
+        return _error_rad(arrays, rows)
+    read = network_input(arrays, kind)[rows]
+    true = (arrays["gaze_true"][rows] if kind == "head+eyes"
+            else ray_point(arrays["gaze_origin_true_m"][rows], arrays["gaze_true"][rows],
+                           toy_plane_y(arrays["toy_perceived_m"])))
+    gap = np.sum((read - true) ** 2, axis=1)
+    gap = gap[np.isfinite(gap)]
+    return float(np.sqrt(np.mean(gap) / 2)) if len(gap) else 1e-3
 
 
 def _jitter_rad(arrays, rows: np.ndarray, still_step_deg: float) -> float:

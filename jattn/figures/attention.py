@@ -13,7 +13,7 @@ from jattn.config import Config
 from jattn.figures.plots import pyplot, save
 
 
-def _toy_colours(headpose: Artifact) -> list:
+def toy_colours(headpose: Artifact) -> list:
     """Each toy's own colour, as the artifact's recorded world config has it."""
     toys = headpose.meta["config"]["world"]["toys"]
     cycle = ("tab:orange", "tab:pink", "tab:blue", "tab:green", "tab:red", "tab:cyan", "tab:olive",
@@ -33,7 +33,7 @@ def fig6(headpose: Artifact, rbfn: Artifact, path: Path) -> Path:
                                                  & (arrays["subject"] == names.index(name))))
               for name in shown]
     panels.append((f"mixed training set ({len(names)} subjects)", training_rows(rbfn.arrays, MIXED)))
-    colours, toy_names = _toy_colours(headpose), [str(n) for n in arrays["toy_names"]]
+    colours, toy_names = toy_colours(headpose), [str(n) for n in arrays["toy_names"]]
     plt = pyplot()
     figure, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 3.8), sharex=True, sharey=True)
     for axis, (title, rows) in zip(np.atleast_1d(axes), panels, strict=True):
@@ -59,7 +59,7 @@ def fig7(headpose: Artifact, evaluation: Artifact, path: Path) -> Path:
     rows = result["mixed_test_rows"]
     predicted, label = result["mixed_predicted_m"], arrays["intended_toy"][rows]
     wrong = result["mixed_predicted_toy"] != label
-    colours, toy_names = _toy_colours(headpose), [str(n) for n in arrays["toy_names"]]
+    colours, toy_names = toy_colours(headpose), [str(n) for n in arrays["toy_names"]]
     plt = pyplot()
     figure, axis = plt.subplots(figsize=(5.6, 5.2))
     for toy, colour in enumerate(colours):

@@ -16,7 +16,7 @@ from jattn.config import Config
 from jattn.core.errors import InputError
 from jattn.core.paths import data_file
 from jattn.core.timing import FRAME_S
-from jattn.figures import active_report, learners_report, sweep_report
+from jattn.figures import active_report, inputs_report, learners_report, sweep_report
 from jattn.figures.social_delay import WINDOW_S
 from jattn.figures.text import percent, percent_interval
 
@@ -82,6 +82,7 @@ def write(run_dir: Path, config: Config, artifacts: dict[str, Artifact], paper: 
         _accuracy_table(metrics["evaluate"], paper),
         _per_subject_table(metrics, headpose),
         _closed_loop(metrics["evaluate"], seeds),
+        *filter(None, [inputs_report.section(metrics["headpose"], metrics["evaluate"], paper)]),
         *([_against_earlier(metrics, worlds)] if worlds else []),
         learners_report.section(learners, tuning, paper),
         active_report.section(active),

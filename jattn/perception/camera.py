@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from jattn.world.frames import world_from_robot_matrix
-from jattn.world.scene import EyeView
+from jattn.world.views import EyeView
 
 # OpenGL eye coordinates (y up, z backward) -> OpenCV camera coordinates (y down, z forward).
 _GL_TO_CV = np.diag([1.0, -1.0, -1.0, 1.0])

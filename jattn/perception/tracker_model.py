@@ -83,3 +83,32 @@ class TrackerModel:
         reported /= np.linalg.norm(reported, axis=1, keepdims=True)
         reported[rng.random(len(truth)) < self.loss_rate] = np.nan
         return reported
+
+
+@dataclass(frozen=True)
+class GazeModel:
+    """The gaze reading's error as a model (``eyes.read`` in the statistical mode), fitted like the
+    head tracker's on rendered calibration frames (``episodes/calibration.calibrate_gaze``): a
+    ``TrackerModel`` over her true gaze directions, and the ray's start (between her eyes, placed
+    from the head pose fit) off by a fixed bias plus a per-frame spread."""
+
+    directions: TrackerModel
+    origin_bias_m: np.ndarray  # (3,) mean of read - true
+    origin_sd_m: float  # per axis, around the bias
+
+    @classmethod
+    def fit(cls, truth: np.ndarray, read: np.ndarray, origins_true_m: np.ndarray, origins_read_m: np.ndarray,
+            neighbours: int, rng: np.random.Generator | None = None) -> GazeModel:
+        seen = np.all(np.isfinite(read), axis=1)
+        gap = origins_read_m[seen] - origins_true_m[seen]
+        bias = gap.mean(axis=0) if len(gap) else np.zeros(3)
+        spread = float(np.sqrt(np.mean((gap - bias) ** 2))) if len(gap) else 0.0
+        return cls(TrackerModel.fit(truth, read, neighbours, rng=rng), bias, spread)
+
+    def observe(self, truth: np.ndarray, origins_m: np.ndarray, rng: np.random.Generator
+                ) -> tuple[np.ndarray, np.ndarray]:
+        """What the reading reports for true gaze directions and origins (M, 3 each; NaN rows lost)."""
+        directions = self.directions.observe(truth, rng)
+        origins = origins_m + self.origin_bias_m + rng.normal(0.0, self.origin_sd_m, origins_m.shape)
+        origins[~np.all(np.isfinite(directions), axis=1)] = np.nan
+        return directions, origins

@@ -29,8 +29,7 @@ from jattn.core.cores import Leased
 from jattn.core.errors import InputError
 from jattn.core.geometry import angle_deg
 from jattn.core.progress import Progress, no_progress
-from jattn.core.seeding import generator
-from jattn.core.streams import evaluate_repeat, input_networks
+from jattn.core.streams import bayes_references, evaluate_repeat, input_networks
 from jattn.evaluation import closed_loop
 from jattn.evaluation.bayes import bayes_accuracy
 from jattn.evaluation.closed_loop import input_suffix
@@ -79,12 +78,15 @@ def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifac
                                  ("the extraction shortfall", "it needs the true head traces"))
                ] if from_file else []
     if not from_file:
-        bayes = bayes_accuracy(headpose.arrays, config.caregiver, settings.bayes_draws,
-                               settings.bayes_test_poses, generator(config.run.seed, "evaluate/bayes"))
-        for noise, suffix in (("jitter", ""), ("error", "_tracker_error")):
-            arrays[f"bayes{suffix}_same_subject"] = bayes[noise].same_subject
-            arrays[f"bayes{suffix}_mixed"] = np.array(bayes[noise].mixed)
-            arrays[f"bayes{suffix}_cross_subject"] = bayes[noise].cross_subject  # [trained on, tested on]
+        for kind in inputs:
+            rng = bayes_references(config.run.seed, kind)
+            bayes = bayes_accuracy(headpose.arrays, config.caregiver, settings.bayes_draws,
+                                   settings.bayes_test_poses, rng, kind)
+            for noise, suffix in (("jitter", ""), ("error", "_tracker_error")):
+                suffix += input_suffix(kind)
+                arrays[f"bayes{suffix}_same_subject"] = bayes[noise].same_subject
+                arrays[f"bayes{suffix}_mixed"] = np.array(bayes[noise].mixed)
+                arrays[f"bayes{suffix}_cross_subject"] = bayes[noise].cross_subject  # [trained on, tested on]
     progress(settings.repeats * len(inputs) + 1, steps)
 
     networks = networks_from_arrays(rbfn.arrays)
@@ -237,6 +239,12 @@ def _by_input(arrays: dict[str, np.ndarray], kind: str) -> dict:
             summary[protocol][method] = {"accuracy": float(accuracy[:, m].mean()), "ci_low": low,
                                          "ci_high": high}
         summary[protocol]["rbfn_vs_attended"] = float(per_repeat(arrays, key, "_vs_attended")[:, 0].mean())
+    if f"bayes{input_suffix(kind)}_mixed" in arrays:
+        for noise, suffix in (("bayes", ""), ("bayes_tracker_error", "_tracker_error")):
+            name = f"bayes{suffix}{input_suffix(kind)}"
+            summary[noise] = {"same_subject": float(np.mean(arrays[f"{name}_same_subject"])),
+                              "cross_subject": float(np.nanmean(arrays[f"{name}_cross_subject"])),
+                              "mixed": float(arrays[f"{name}_mixed"])}
     selected = arrays.get(f"loop_selected{input_suffix(kind)}")
     if selected is not None and len(selected):
         hits = selected == arrays["loop_looked_at"]

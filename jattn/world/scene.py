@@ -21,7 +21,6 @@ import tempfile
 import time
 from collections.abc import Callable
 from contextlib import contextmanager
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -35,6 +34,7 @@ from jattn.world.caregiver import CaregiverBody
 from jattn.world.frames import robot_to_world, world_to_robot
 from jattn.world.nico import model as nico
 from jattn.world.nico.model import Gaze
+from jattn.world.views import EyeView, gl_matrix, padded, window_of
 
 # Light from above, in front and to Nico's left (world frame); no specular term, so a toy's
 # hue is the same over its whole surface and colour segmentation stays simple.
@@ -46,18 +46,6 @@ GUI_DISTANCE_M = {"arm": 0.9, "with caregiver": 1.5}
 # Pixels a culled window keeps beyond the shapes' projected boxes (beyond the sensor's blur),
 # so that a blob touches a window's edge only where that edge is the image's.
 CULL_MARGIN_PX = 2
-
-
-@dataclass(frozen=True)
-class EyeView:
-    """What the renderer needs for one eye's image (or a window of it); ``perception.camera``
-    derives the camera model from the same matrices."""
-
-    view_gl: np.ndarray  # 4x4 row-major, world -> GL eye coordinates
-    projection_gl: np.ndarray  # 4x4 row-major
-    width_px: int
-    height_px: int
-    corner_uv: tuple[int, int] = (0, 0)  # a window's top-left pixel in the whole image
 
 
 class Scene:
@@ -108,7 +96,7 @@ class Scene:
         cam = self.config.camera
         flat = p.computeProjectionMatrixFOV(cam.vfov_deg, aspect, cam.near_m, cam.far_m,
                                             physicsClientId=self._client)
-        self._projection_gl = _gl_matrix(flat)
+        self._projection_gl = gl_matrix(flat)
         arm_links = {index for name, index in self._links.items() if name.split("_", 1)[0] in ("left", "right")
                      and not name.endswith("_eye")}
         nico_shapes = culling.shapes_of(p, self._client, [self.robot])
@@ -169,7 +157,7 @@ class Scene:
             cam = self.config.camera
             flat = self._p.computeProjectionMatrixFOV(fovea.vfov_deg, fovea.width_px / fovea.height_px,
                                                       cam.near_m, cam.far_m, physicsClientId=self._client)
-            self._fovea = (_gl_matrix(flat), fovea.width_px, fovea.height_px)
+            self._fovea = (gl_matrix(flat), fovea.width_px, fovea.height_px)
         self._culler.add("hers", culling.shapes_of(self._p, self._client, self.caregiver.bodies(self._client)))
         return self.caregiver
 
@@ -264,7 +252,7 @@ class Scene:
         An off-axis projection renders just that window, pixel for pixel what cropping the
         full image would give, at a fraction of the cost (for tracking a face at 10 Hz).
         """
-        return _window(self.eye_view(side), corner_uv, size_px)
+        return window_of(self.eye_view(side), corner_uv, size_px)
 
     def fovea_view(self, side: str, corner_uv: tuple[int, int], size_px: tuple[int, int]) -> EyeView:
         """A window of the foveal camera beside eye ``side``: the same pinhole model at the
@@ -275,7 +263,7 @@ class Scene:
             raise ValueError("this scene has no foveal cameras: add_caregiver(..., fovea=...)")
         projection, width, height = self._fovea
         full = self.eye_view(side)
-        return _window(EyeView(full.view_gl, projection, width, height), corner_uv, size_px)
+        return window_of(EyeView(full.view_gl, projection, width, height), corner_uv, size_px)
 
     @property
     def fovea_size_px(self) -> tuple[int, int]:
@@ -303,8 +291,8 @@ class Scene:
         """What one eye (or a window of it) sees now, through the camera sensor: RGB (H, W, 3)
         uint8."""
         margin = sensor.margin_px(self.config.camera)
-        padded = _padded(view, margin)
-        rendered = self.render(padded.view_gl, padded.projection_gl, padded.width_px, padded.height_px, client)
+        wide = padded(view, margin)
+        rendered = self.render(wide.view_gl, wide.projection_gl, wide.width_px, wide.height_px, client)
         return sensor.expose(rendered, self.config.camera, self._noise())
 
     def sought_view(self, side: str, accepts: Callable[[tuple[float, float, float]], bool]) -> EyeView | None:
@@ -345,7 +333,7 @@ class Scene:
                                    physicsClientId=self._client)
         proj = p.computeProjectionMatrixFOV(vfov_deg, width_px / height_px, 0.02, 5.0,
                                             physicsClientId=self._client)
-        return self.render(_gl_matrix(view), _gl_matrix(proj), width_px, height_px)
+        return self.render(gl_matrix(view), gl_matrix(proj), width_px, height_px)
 
     # --- ground truth, for scoring only ----------------------------------------------------
 
@@ -397,36 +385,3 @@ class Scene:
                                       linkIndexB=other, physicsClientId=self._client):
                     return True
         return False
-
-
-def _window(full: EyeView, corner_uv: tuple[int, int], size_px: tuple[int, int]) -> EyeView:
-    """The window of ``full`` (a whole image's view) with top-left pixel ``corner_uv`` and
-    ``size_px`` (w, h): an off-axis projection of just those pixels."""
-    (u0, v0), (w, h) = corner_uv, size_px
-    scale_x, scale_y = w / full.width_px, h / full.height_px
-    centre_x = 2 * u0 / full.width_px - 1 + scale_x
-    centre_y = 1 - 2 * v0 / full.height_px - scale_y
-    projection = full.projection_gl.copy()
-    projection[0, 0] /= scale_x
-    projection[0, 2] = (projection[0, 2] + centre_x) / scale_x
-    projection[1, 1] /= scale_y
-    projection[1, 2] = (projection[1, 2] + centre_y) / scale_y
-    return EyeView(full.view_gl, projection, w, h, (u0, v0))
-
-
-def _padded(view: EyeView, margin_px: int) -> EyeView:
-    """The same view with ``margin_px`` more pixels on every side, each pixel where it was (the
-    projection's rows scaled: u' = u + margin, v' = v + margin)."""
-    if margin_px == 0:
-        return view
-    width, height = view.width_px + 2 * margin_px, view.height_px + 2 * margin_px
-    projection = view.projection_gl.copy()
-    projection[0] *= view.width_px / width
-    projection[1] *= view.height_px / height
-    corner = (view.corner_uv[0] - margin_px, view.corner_uv[1] - margin_px)
-    return EyeView(view.view_gl, projection, width, height, corner)
-
-
-def _gl_matrix(flat: list[float]) -> np.ndarray:
-    """PyBullet's column-major 16 floats -> a row-major 4x4 matrix."""
-    return np.array(flat, dtype=float).reshape(4, 4).T
