@@ -13,10 +13,11 @@ from jattn.cli import main
 from jattn.core.geometry import angle_deg
 from tests.conftest import CI_CONFIG, shared_once
 
-# Rendered, with the smaller sets a ci collection has room for: 3 of her own are too few for the
-# protocols once some samples go unread, so fewer are asked of them.
+# Rendered, at ci size with a few more points each (some go unread) and fewer repeats, Bayes
+# draws and closed-loop trials: every part runs, quickly.
 EYES = ["--set", "eyes.read=true", "--set", "eyes.moved_seat_samples=4",
-        "--set", "collect.samples_per_subject=14", "--set", "evaluate.same_subject_train=8", "--set", "evaluate.same_subject_test=2",
+        "--set", "collect.samples_per_subject=14",
+        "--set", "evaluate.same_subject_train=8", "--set", "evaluate.same_subject_test=2",
         "--set", "rbfn.mixed_train_samples=10", "--set", "evaluate.repeats=3",
         "--set", "evaluate.closed_loop_trials=2", "--set", "evaluate.bayes_draws=40",
         "--set", "evaluate.bayes_test_poses=60"]
