@@ -71,6 +71,7 @@ include stages.mk
 STAMPS := $(foreach name,$(SECTION_NAMES),$(RUNDIR)/.config/$(name).yaml)
 
 .PHONY: all test figures fig8 tune-learners active video lint bench bench-seeds bench-sweep seeds sensitivity registry clean venv \
+  eyes eyes-run eyes-seeds \
   measurements docs-check
 
 # Ends with report.md: evaluate writes it, and its rule in stages.mk draws it again once
@@ -190,6 +191,17 @@ seeds: $(INSTALLED)
 sensitivity: $(INSTALLED)
 	$(JATTN) sweep configs/sweeps/caregiver.yaml --config $(CONFIG) --name $(SWEEP_PREFIX)caregiver --jobs $(JOBS)
 	@$(REDRAW_REPORT)
+
+# Her eyes too (docs/eyes.md): the default world with her eyes drawn and read by Nico's foveal
+# cameras, every protocol for each network input, a moved-seat set (configs/eyes.yaml) ->
+# runs/eyes/; and over seeds 0-4 (configs/sweeps/eyes_seeds.yaml) -> runs/eyes-seeds/. Not part of
+# `make all`: it costs more than a tenth of its time.
+eyes: $(INSTALLED)
+	$(MAKE) CONFIG=configs/eyes.yaml eyes-run
+eyes-run: $(TARGET_evaluate)
+	$(JATTN) draw evaluate $(COMMON)
+eyes-seeds: $(INSTALLED)
+	$(JATTN) sweep configs/sweeps/eyes_seeds.yaml --jobs $(JOBS)
 
 # Speed-up of `jattn sweep --jobs 2` over `--jobs 1` on the ci pipeline over seeds 0-3.
 bench-sweep: $(INSTALLED)

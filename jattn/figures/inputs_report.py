@@ -14,11 +14,10 @@ PROTOCOLS = (("same_subject", "same-subject (80/20)"), ("cross_subject", "cross-
 def section(headpose: dict, evaluation: dict, paper: dict) -> str | None:
     """The section, or None for a run that read only her head."""
     by_input = evaluation.get("by_input")
-    gaze = headpose.get("gaze")
-    if not by_input or gaze is None:
+    if not by_input or "gaze_error_deg_rms" not in headpose:
         return None
     kinds = list(by_input)
-    g = gaze
+    g = headpose
     lines = ["## Her eyes too: what the network reads", "",
              f"Nico read her gaze with its foveal cameras ({g['foveal_focal_px']:.0f} px focal length: her "
              f"iris ~{g['iris_diameter_px']:.1f} px across at {g['her_distance_m']:.2f} m, one pixel of iris "
@@ -29,9 +28,9 @@ def section(headpose: dict, evaluation: dict, paper: dict) -> str | None:
              f"rms), in `{headpose['perception_mode']}` perception.", "",
              "| caregiver | gaze error, deg rms | read | her eyes in her head at the sample, median deg |",
              "|---|---|---|---|"]
-    for name, error in gaze["gaze_error_deg_rms_by_subject"].items():
-        lines.append(f"| {name} | {error:.2f} | {percent(gaze['gaze_read_rate_by_subject'].get(name))} | "
-                     f"{gaze['eye_in_head_deg_median_by_subject'][name]:.1f} |")
+    for name, error in g["gaze_error_deg_rms_by_subject"].items():
+        lines.append(f"| {name} | {error:.2f} | {percent(g['gaze_read_rate_by_subject'].get(name))} | "
+                     f"{g['eye_in_head_deg_median_by_subject'][name]:.1f} |")
     lines += ["", "Every protocol on the samples every input can read (so the head's here differ a little "
               "from the run without her eyes read); RBFN, 95% interval over re-splits (the closed loop's a "
               "Wilson interval), the Bayes reference in brackets.", "",

@@ -80,7 +80,7 @@ def run(config: Config, reach_model: Artifact, only: list[str] | None = None, gu
     if config.eyes.read:
         gaze = gaze_samples(session.episodes, arrays["extraction_s"])
         arrays.update(gaze)
-        metrics["gaze"] = gaze_metrics(gaze, arrays, people, config)
+        metrics.update(gaze_metrics(gaze, arrays, people, config))
     return arrays, metrics
 
 

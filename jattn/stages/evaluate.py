@@ -105,6 +105,11 @@ def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifac
     metrics = _metrics(arrays, samples, protocols_s, loop_s)
     if len(inputs) > 1 or "accuracy_moved_seat" in arrays:
         metrics["by_input"] = {kind: _by_input(arrays, kind) for kind in inputs}
+        # The RBFN's, flat as well: what a sweep's metrics: can name (evaluation.mixed_accuracy__ray).
+        for kind, protocols in metrics["by_input"].items():
+            for protocol, entry in protocols.items():
+                if "rbfn" in entry:  # the head's too: on the samples every input reads, its own number
+                    metrics[f"{protocol}_accuracy__{kind.replace('+', '_')}"] = entry["rbfn"]["accuracy"]
     if from_file:
         for protocol in PROTOCOLS:
             metrics[f"{protocol}_accuracy_vs_attended"] = None

@@ -42,7 +42,7 @@ def eyes_run(run_dir, tmp_path_factory) -> Path:
 
 def test_her_gaze_is_read_beside_her_head_and_scored_against_the_truth(eyes_run):
     headpose = HEADPOSE.load(eyes_run)
-    arrays, gaze = headpose.arrays, headpose.metrics["gaze"]
+    arrays, gaze = headpose.arrays, headpose.metrics
     read = arrays["gaze_valid"]
     assert read.mean() > 0.7
     error = angle_deg(arrays["gaze_pose"][read], arrays["gaze_true"][read])
