@@ -253,6 +253,23 @@ collect:
   calibration_frames: 1500     # ~4 s of rendering per caregiver
   calibration_neighbours: 5    # the bias: the mean error of the 5 nearest calibration poses
 
+eyes:
+  # Her eyes too (docs/eyes.md): off, the paper's pipeline (head pose only), bit for bit as
+  # without this section. On (configs/eyes.yaml, `make eyes`): her eyes drawn (core/eyes.py has
+  # their sizes and sources), Nico reads her gaze with its foveal cameras, and evaluate scores
+  # every protocol for each network input (head, head+eyes, ray).
+  read: false
+  fovea:
+    # A narrow camera beside each peripheral one. The paper gives no figures for Nico's; 20 deg
+    # is of the order of Cog's narrow-angle foveal cameras (Scassellati 1998), 320x240 the
+    # peripheral boards'. Her 11.7 mm iris then spans ~7 px at 1.1 m.
+    width_px: 320
+    height_px: 240
+    vfov_deg: 20.0
+  calibration_frames: 600   # the statistical mode's gaze-reading model: rendered frames per caregiver
+  moved_seat_samples: 0     # per caregiver, after her own and mixed sets: she sits elsewhere
+  moved_seat_m: [0.1, 0.3]  # how far (sideways or back): the issue's "allow the users to move freely"
+
 rbfn:
   # The joint-attention network (docs/design.md §6): head pose (unit vector) -> toy position (m).
   # spread: where a unit answers 0.5, in head-pose vector distance (~rad: 0.05 ~ 3 deg,
