@@ -25,7 +25,7 @@ SOURCES_babble := $(SOURCES_cli) jattn/core/eyes.py jattn/core/headset.py jattn/
   jattn/robot/babbling.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
   jattn/stages/__init__.py jattn/stages/babble.py jattn/world/caregiver.py jattn/world/culling.py \
   jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
-  jattn/world/scene.py jattn/world/sensor.py
+  jattn/world/scene.py jattn/world/sensor.py jattn/world/views.py
 $(RUNDIR)/babble.npz: $(call section,run world babble) $(SOURCES_babble) $(INSTALLED)
 	$(JATTN) babble $(COMMON)
 
@@ -40,7 +40,7 @@ SOURCES_train_reach := $(SOURCES_cli) jattn/core/eyes.py jattn/core/headset.py j
   jattn/robot/babbling.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
   jattn/stages/__init__.py jattn/stages/train_reach.py jattn/world/caregiver.py jattn/world/culling.py \
   jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
-  jattn/world/scene.py jattn/world/sensor.py
+  jattn/world/scene.py jattn/world/sensor.py jattn/world/views.py
 $(RUNDIR)/reach_model.npz: $(RUNDIR)/babble.npz $(call section,run world babble forward_model) $(SOURCES_train_reach)
 	$(JATTN) train-reach $(COMMON)
 
@@ -56,7 +56,7 @@ SOURCES_point := $(SOURCES_cli) jattn/artifacts/pointing.py jattn/core/eyes.py j
   jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py jattn/stages/__init__.py \
   jattn/stages/point.py jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py \
   jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py jattn/world/views.py
 $(RUNDIR)/pointing.npz: $(RUNDIR)/reach_model.npz $(call section,run world point) $(SOURCES_point)
 	$(JATTN) point $(COMMON)
 
@@ -66,7 +66,7 @@ SOURCES_draw_point := $(SOURCES_cli) jattn/artifacts/pointing.py jattn/core/eyes
   jattn/core/seeding.py jattn/core/streams.py jattn/core/timing.py jattn/figures/__init__.py \
   jattn/figures/fig2.py jattn/figures/images.py jattn/world/caregiver.py jattn/world/culling.py \
   jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
-  jattn/world/scene.py jattn/world/sensor.py
+  jattn/world/scene.py jattn/world/sensor.py jattn/world/views.py
 $(RUNDIR)/figures/fig2.png: $(RUNDIR)/pointing.npz $(call section,render) $(SOURCES_draw_point)
 	$(JATTN) draw point $(COMMON)
 
@@ -82,7 +82,7 @@ SOURCES_reach_curve := $(SOURCES_cli) jattn/core/eyes.py jattn/core/headset.py j
   jattn/robot/babbling.py jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py \
   jattn/stages/__init__.py jattn/stages/reach_curve.py jattn/world/caregiver.py jattn/world/culling.py \
   jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
-  jattn/world/scene.py jattn/world/sensor.py
+  jattn/world/scene.py jattn/world/sensor.py jattn/world/views.py
 $(RUNDIR)/reach_curve.npz: $(call section,run world babble forward_model point curve) $(SOURCES_reach_curve) $(INSTALLED)
 	$(JATTN) reach-curve $(COMMON)
 
@@ -110,7 +110,7 @@ SOURCES_collect_headpose := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/cor
   jattn/robot/gaze.py jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/collect_headpose.py \
   jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py \
   jattn/world/gaze_shift.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py jattn/world/views.py
 $(RUNDIR)/headpose.npz: $(RUNDIR)/pointing.npz $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect eyes) $(SOURCES_collect_headpose)
 	$(JATTN) collect-headpose $(COMMON)
 
@@ -156,7 +156,7 @@ SOURCES_evaluate := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/artifacts/r
   jattn/stages/__init__.py jattn/stages/evaluate.py jattn/world/caregiver.py jattn/world/culling.py \
   jattn/world/frames.py jattn/world/furniture.py jattn/world/gaze_shift.py jattn/world/nico/__init__.py \
   jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
-  jattn/world/sway.py
+  jattn/world/sway.py jattn/world/views.py
 $(RUNDIR)/evaluation.npz: $(RUNDIR)/headpose.npz $(RUNDIR)/rbfn.npz $(RUNDIR)/reach_model.npz $(RUNDIR)/pointing.npz $(RUNDIR)/babble.npz $(call section,run world point caregiver collect eyes rbfn evaluate) $(SOURCES_evaluate)
 	$(JATTN) evaluate $(COMMON)
 
@@ -169,8 +169,8 @@ SOURCES_draw_evaluate := $(SOURCES_cli) data/earlier_world.yaml data/noiseless_w
   jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
   jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py jattn/figures/__init__.py \
   jattn/figures/active_report.py jattn/figures/attention.py jattn/figures/inputs.py \
-  jattn/figures/learners_report.py jattn/figures/plots.py jattn/figures/report.py \
-  jattn/figures/social_delay.py jattn/figures/sweep_report.py jattn/figures/text.py \
+  jattn/figures/inputs_report.py jattn/figures/learners_report.py jattn/figures/plots.py \
+  jattn/figures/report.py jattn/figures/social_delay.py jattn/figures/sweep_report.py jattn/figures/text.py \
   jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py jattn/learning/bandit.py \
   jattn/learning/bandit_kernel.py jattn/learning/forward_model.py jattn/learning/gaze_session.py \
   jattn/learning/passive.py jattn/learning/passive_kernel.py jattn/learning/pose_grid.py \
@@ -184,7 +184,8 @@ SOURCES_draw_evaluate := $(SOURCES_cli) data/earlier_world.yaml data/noiseless_w
   jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
   jattn/robot/robot.py jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py \
   jattn/world/furniture.py jattn/world/gaze_shift.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
-  jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py \
+  jattn/world/views.py
 $(RUNDIR)/figures/fig7.png $(RUNDIR)/figures/inputs.png $(RUNDIR)/report.md &: $(RUNDIR)/evaluation.npz $(RUNDIR)/learners.npz $(SOURCES_draw_evaluate)
 	$(JATTN) draw evaluate $(COMMON)
 
@@ -210,7 +211,7 @@ SOURCES_tune_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/e
   jattn/robot/gaze.py jattn/robot/robot.py jattn/stages/__init__.py jattn/stages/tune_learners.py \
   jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py \
   jattn/world/gaze_shift.py jattn/world/nico/__init__.py jattn/world/nico/model.py jattn/world/scene.py \
-  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py jattn/world/views.py
 $(RUNDIR)/learners_tuning.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn babble learners tuning) $(SOURCES_tune_learners)
 	$(JATTN) tune-learners $(COMMON)
 
@@ -239,7 +240,7 @@ SOURCES_compare_learners := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/cor
   jattn/stages/__init__.py jattn/stages/compare_learners.py jattn/world/caregiver.py jattn/world/culling.py \
   jattn/world/frames.py jattn/world/furniture.py jattn/world/gaze_shift.py jattn/world/nico/__init__.py \
   jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
-  jattn/world/sway.py
+  jattn/world/sway.py jattn/world/views.py
 $(RUNDIR)/learners.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn babble learners tuned) $(SOURCES_compare_learners)
 	$(JATTN) compare-learners $(COMMON)
 
@@ -252,23 +253,24 @@ SOURCES_draw_compare_learners := $(SOURCES_cli) data/earlier_world.yaml data/noi
   jattn/episodes/caregiver_frames.py jattn/episodes/people.py jattn/episodes/robot_led.py \
   jattn/episodes/stillness.py jattn/episodes/tracking.py jattn/episodes/visits.py \
   jattn/evaluation/__init__.py jattn/evaluation/intervals.py jattn/figures/__init__.py \
-  jattn/figures/active_report.py jattn/figures/learners.py jattn/figures/learners_report.py \
-  jattn/figures/plots.py jattn/figures/report.py jattn/figures/social_delay.py jattn/figures/sweep_report.py \
-  jattn/figures/text.py jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py \
-  jattn/learning/bandit.py jattn/learning/bandit_kernel.py jattn/learning/forward_model.py \
-  jattn/learning/gaze_session.py jattn/learning/passive.py jattn/learning/passive_kernel.py \
-  jattn/learning/pose_grid.py jattn/learning/rbfn.py jattn/learning/reaching.py \
-  jattn/learning/reinforcement.py jattn/learning/reinforcement_kernel.py jattn/learning/social_delay.py \
-  jattn/perception/__init__.py jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py \
-  jattn/perception/eye_gaze.py jattn/perception/headpose.py jattn/perception/locate.py \
-  jattn/perception/nearest.py jattn/perception/stereo.py jattn/perception/tracker_model.py \
-  jattn/race/__init__.py jattn/race/control.py jattn/race/course.py jattn/race/experience.py \
-  jattn/race/learner.py jattn/race/learners/__init__.py jattn/race/learners/active.py \
-  jattn/race/learners/bandit.py jattn/race/learners/passive.py jattn/race/learners/reinforcement.py \
-  jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py jattn/robot/gaze.py \
-  jattn/robot/robot.py jattn/world/caregiver.py jattn/world/culling.py jattn/world/frames.py \
-  jattn/world/furniture.py jattn/world/gaze_shift.py jattn/world/nico/__init__.py jattn/world/nico/model.py \
-  jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py jattn/world/sway.py
+  jattn/figures/active_report.py jattn/figures/inputs_report.py jattn/figures/learners.py \
+  jattn/figures/learners_report.py jattn/figures/plots.py jattn/figures/report.py \
+  jattn/figures/social_delay.py jattn/figures/sweep_report.py jattn/figures/text.py \
+  jattn/learning/__init__.py jattn/learning/active.py jattn/learning/attention.py jattn/learning/bandit.py \
+  jattn/learning/bandit_kernel.py jattn/learning/forward_model.py jattn/learning/gaze_session.py \
+  jattn/learning/passive.py jattn/learning/passive_kernel.py jattn/learning/pose_grid.py \
+  jattn/learning/rbfn.py jattn/learning/reaching.py jattn/learning/reinforcement.py \
+  jattn/learning/reinforcement_kernel.py jattn/learning/social_delay.py jattn/perception/__init__.py \
+  jattn/perception/blobs.py jattn/perception/camera.py jattn/perception/cone.py jattn/perception/eye_gaze.py \
+  jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/nearest.py \
+  jattn/perception/stereo.py jattn/perception/tracker_model.py jattn/race/__init__.py jattn/race/control.py \
+  jattn/race/course.py jattn/race/experience.py jattn/race/learner.py jattn/race/learners/__init__.py \
+  jattn/race/learners/active.py jattn/race/learners/bandit.py jattn/race/learners/passive.py \
+  jattn/race/learners/reinforcement.py jattn/race/registry.py jattn/robot/__init__.py jattn/robot/face.py \
+  jattn/robot/gaze.py jattn/robot/robot.py jattn/world/caregiver.py jattn/world/culling.py \
+  jattn/world/frames.py jattn/world/furniture.py jattn/world/gaze_shift.py jattn/world/nico/__init__.py \
+  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
+  jattn/world/sway.py jattn/world/views.py
 $(RUNDIR)/figures/fig8.png: $(RUNDIR)/learners.npz $(SOURCES_draw_compare_learners)
 	$(JATTN) draw compare-learners $(COMMON)
 
@@ -290,7 +292,7 @@ SOURCES_active := $(SOURCES_cli) jattn/artifacts/headpose.py jattn/core/eyes.py 
   jattn/stages/__init__.py jattn/stages/active.py jattn/world/caregiver.py jattn/world/culling.py \
   jattn/world/frames.py jattn/world/furniture.py jattn/world/gaze_shift.py jattn/world/nico/__init__.py \
   jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/subjects.py \
-  jattn/world/sway.py
+  jattn/world/sway.py jattn/world/views.py
 $(RUNDIR)/active.npz: $(RUNDIR)/reach_model.npz $(call section,run world point caregiver collect rbfn active) $(SOURCES_active)
 	$(JATTN) active $(COMMON)
 
@@ -312,6 +314,6 @@ SOURCES_render := $(SOURCES_cli) jattn/core/eyes.py jattn/core/headset.py jattn/
   jattn/perception/headpose.py jattn/perception/locate.py jattn/perception/stereo.py jattn/robot/__init__.py \
   jattn/robot/face.py jattn/robot/gaze.py jattn/robot/robot.py jattn/world/caregiver.py \
   jattn/world/culling.py jattn/world/frames.py jattn/world/furniture.py jattn/world/nico/__init__.py \
-  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py
+  jattn/world/nico/model.py jattn/world/scene.py jattn/world/sensor.py jattn/world/views.py
 $(RUNDIR)/figures/observer.png: $(call section,run world render) $(SOURCES_render) $(INSTALLED)
 	$(JATTN) render $(COMMON)

@@ -29,20 +29,20 @@ def _plain_log_likelihood(poses, models):
     return logsumexp(np.stack(per_model), axis=0) - np.log(len(models))
 
 
-def _plain_score(subjects, noise, rng):
+def _plain_score(subjects, noise, rng, bandwidths=bayes.BANDWIDTHS_RAD, unit=True):
     """The references' scoring with every density computed afresh where it is needed."""
     models = []
     for draws in subjects:
         sigma = draws.noise_rad[noise]
-        labels, poses = bayes._add_noise(draws.validation, sigma, rng)
-        widths = [max(h, sigma) for h in bayes.BANDWIDTHS_RAD]
+        labels, poses = bayes._add_noise(draws.validation, sigma, rng, unit)
+        widths = [max(h, sigma) for h in bandwidths]
         scores = [np.mean(np.argmax(_plain_log_likelihood(poses, [(draws.means, h)]), axis=1) == labels)
                   for h in widths]
         models.append((draws.means, widths[int(np.argmax(scores))]))
     count = len(subjects)
     same, cross, mixed_hits, mixed_count = np.zeros(count), np.full((count, count), np.nan), 0, 0
     for k, draws in enumerate(subjects):
-        labels, poses = bayes._add_noise(draws.test, draws.noise_rad[noise], rng)
+        labels, poses = bayes._add_noise(draws.test, draws.noise_rad[noise], rng, unit)
         for a, model in enumerate(models):
             hits = np.mean(np.argmax(_plain_log_likelihood(poses, [model]), axis=1) == labels)
             if a == k:
