@@ -6,6 +6,7 @@ import pytest
 import yaml
 
 from jattn.artifacts.digests import npz_bytes, sha256_file
+from jattn.artifacts.headpose import network_input, ray_point
 from jattn.artifacts.store import atomic_write_bytes, load_artifact, write_artifact
 from jattn.core.errors import InputError
 
@@ -103,3 +104,22 @@ def test_written_files_follow_the_umask_not_the_temporary_files_0600(tmp_path):
     for written in (path, path.with_suffix(".yaml"), figure):
         assert stat.S_IMODE(written.stat().st_mode) == 0o644, written
     assert stat.S_IMODE(private.stat().st_mode) == 0o600
+
+
+def test_the_ray_input_is_where_her_gaze_meets_the_toys_plane():
+    origin = np.array([[0.0, -0.2, 1.0], [0.1, -0.2, 1.0], [0.0, -0.2, 1.0]])
+    toward = np.array([[0.0, 0.2, 0.5], [0.2, 0.2, 0.35], [0.0, 0.2, 0.5]])  # the last looks up: nowhere
+    direction = (toward - origin) / np.linalg.norm(toward - origin, axis=1, keepdims=True)
+    direction[2] *= -1
+    arrays = {"head_pose": direction, "gaze_pose": direction, "gaze_origin_m": origin,
+              "toy_perceived_m": np.array([[0.0, 0.2, 0.4], [0.1, 0.2, 0.6]])}
+    point = network_input(arrays, "ray")
+    np.testing.assert_allclose(point[:2], toward[:2], atol=1e-12)
+    assert np.all(np.isnan(point[2]))
+    np.testing.assert_array_equal(network_input(arrays, "head+eyes"), direction)
+    np.testing.assert_allclose(ray_point(origin[:1], direction[:1], 0.2), toward[:1], atol=1e-12)
+
+
+def test_the_gaze_inputs_need_a_collection_that_read_her_eyes():
+    with pytest.raises(InputError, match="eyes.read: true"):
+        network_input({"head_pose": np.zeros((1, 3))}, "ray")

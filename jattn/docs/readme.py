@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 
 from jattn.docs.cells import ci, factor, minutes, num, over_seeds, pct, run_seed, sweep_seeds
+from jattn.docs.eyes import eyes_block
 from jattn.docs.sources import Sources
 from jattn.figures.report import load_paper
 
@@ -44,6 +45,9 @@ TARGETS = (
         False,
         ("sweep", "caregiver"),
     ),
+    ("eyes", "her eyes drawn and read: every protocol for each network input, the moved seat (`runs/eyes/`)",
+     False, ("eyes", "evaluation")),
+    ("eyes-seeds", "`make eyes` over seeds 0-4 (`runs/eyes-seeds/`)", False, ("sweep", "eyes-seeds")),
     ("measurements", "docs/measurements.md and the README's tables, from the artifacts", False, None),
     (
         "docs-check",
@@ -171,6 +175,9 @@ def _time(s: Sources, timing: tuple[str, str] | None) -> str:
         ratio = entry.get("in_references")  # the target in units of benchmarks/reference_workload.py
         return (minutes(entry["wall_s"]) + (", install included" if entry.get("installs") else "")
                 + (f"; {ratio:.0f}x the reference workload" if ratio is not None else ""))
+    if kind == "eyes":  # the eyes run's collection and evaluation: what `make eyes` adds to `make all`'s
+        times = [(s.eyes.get(name) or {}).get("compute_wall_s") for name in ("headpose", "evaluation")]
+        return "not measured" if None in times else f"{minutes(sum(times))} (its collection and evaluation)"
     if kind == "stage":  # the stage's own compute, within `make all`
         wall_s = (s.headers.get(name) or {}).get("compute_wall_s")
         return "not measured" if wall_s is None else f"{minutes(wall_s)} (its stage)"
@@ -185,6 +192,7 @@ def rewrite(text: str, s: Sources) -> str:
         "commands": commands_block(s),
         "results": results_block(s),
         "targets": targets_block(s),
+        "eyes": eyes_block(s),
     }
     return BLOCK.sub(
         lambda match: match.group(1) + blocks.get(match.group(2), match.group(3)) + match.group(4), text

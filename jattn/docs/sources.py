@@ -3,7 +3,8 @@ each that the page ends with, and ``--check`` (``make docs-check``), which fails
 this machine is not the one the page was made from: the page is older than the artifacts.
 
 Its sources are the default run's artifact headers and ``report.md`` (``runs/default/``), the
-two sweeps around it (``runs/seeds/``, ``runs/caregiver/``) and the committed benchmark results
+two sweeps around it (``runs/seeds/``, ``runs/caregiver/``), the eyes run and its seeds
+(``runs/eyes/``, ``runs/eyes-seeds/``) and the committed benchmark results
 (``benchmarks/results/*.yaml``).
 """
 
@@ -31,7 +32,10 @@ STAGE_HEADERS = (
     "learners_tuning",
     "active",
 )
-SWEEPS = {"seeds": Path("runs/seeds/sweep.yaml"), "caregiver": Path("runs/caregiver/sweep.yaml")}
+SWEEPS = {"seeds": Path("runs/seeds/sweep.yaml"), "caregiver": Path("runs/caregiver/sweep.yaml"),
+          "eyes-seeds": Path("runs/eyes-seeds/sweep.yaml")}
+EYES_RUN = Path("runs/eyes")  # `make eyes` (docs/eyes.md)
+EYES_HEADERS = ("headpose", "evaluation")
 BENCHMARKS = Path("benchmarks/results")
 FRESH_CLONE = BENCHMARKS / "fresh_clone.yaml"
 SOURCES_MARK = "<!-- sources: the files this page was made from, and their sha256 -->"
@@ -44,6 +48,7 @@ def sha256(path: Path) -> str:
 def candidate_sources(root: Path) -> list[Path]:
     """Every file this page reads, relative to ``root``, that exists there."""
     paths = [RUN / f"{name}.yaml" for name in STAGE_HEADERS] + [RUN / "report.md", *SWEEPS.values()]
+    paths += [EYES_RUN / f"{name}.yaml" for name in EYES_HEADERS]
     paths += sorted(p.relative_to(root) for p in (root / BENCHMARKS).glob("*.yaml"))
     return [p for p in paths if (root / p).is_file()]
 
@@ -67,6 +72,8 @@ class Sources:
             if RUN / f"{name}.yaml" in self.paths
         }
         self.sweeps = {name: read_yaml(root, path) for name, path in SWEEPS.items() if path in self.paths}
+        self.eyes = {name: read_yaml(root, EYES_RUN / f"{name}.yaml") for name in EYES_HEADERS
+                     if EYES_RUN / f"{name}.yaml" in self.paths}
         self.clone = read_yaml(root, FRESH_CLONE) if FRESH_CLONE in self.paths else None
 
     def metric(self, artifact: str, key: str) -> Any:

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from jattn.perception.tracker_model import TrackerModel
+from jattn.perception.tracker_model import GazeModel, TrackerModel
 
 
 def _directions(count, rng):
@@ -52,3 +52,22 @@ def test_too_few_tracked_frames_are_refused():
     tracked[:6] = truth[:6]
     with pytest.raises(ValueError, match="6 tracked calibration frames"):
         TrackerModel.fit(truth, tracked, neighbours=5)
+
+
+def test_the_gaze_model_keeps_the_ray_start_bias_and_loses_the_lost():
+    rng = np.random.default_rng(3)
+    truth = rng.normal([0.0, 0.4, -1.0], 0.1, (400, 3))
+    truth /= np.linalg.norm(truth, axis=1, keepdims=True)
+    read = truth + 0.01
+    read /= np.linalg.norm(read, axis=1, keepdims=True)
+    read[::10] = np.nan  # a tenth not read
+    origins = rng.normal(0.0, 0.01, (400, 3)) + [0.0, -0.2, 1.0]
+    model = GazeModel.fit(truth, read, origins, origins + [0.004, -0.002, 0.01], 5, rng)
+    np.testing.assert_allclose(model.origin_bias_m, [0.004, -0.002, 0.01], atol=1e-12)
+    assert model.origin_sd_m < 1e-9
+    assert model.directions.loss_rate == pytest.approx(0.1)
+    directions, starts = model.observe(truth, origins, np.random.default_rng(0))
+    lost = ~np.all(np.isfinite(directions), axis=1)
+    assert np.array_equal(lost, ~np.all(np.isfinite(starts), axis=1))
+    bias = np.tile([0.004, -0.002, 0.01], ((~lost).sum(), 1))
+    np.testing.assert_allclose(starts[~lost] - origins[~lost], bias, atol=1e-12)
