@@ -194,7 +194,7 @@ sensitivity: $(INSTALLED)
 
 # Her eyes too (docs/eyes.md): the default world with her eyes drawn and read by Nico's foveal
 # cameras, every protocol for each network input, a moved-seat set (configs/eyes.yaml) ->
-# runs/eyes/; and over seeds 0-4 (configs/sweeps/eyes_seeds.yaml) -> runs/eyes-seeds/. Not part of
+# runs/eyes/; and over seeds 0-2 (configs/sweeps/eyes_seeds.yaml) -> runs/eyes-seeds/. Not part of
 # `make all`: it costs more than a tenth of its time.
 eyes: $(INSTALLED)
 	$(MAKE) CONFIG=configs/eyes.yaml eyes-run

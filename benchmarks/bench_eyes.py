@@ -2,9 +2,9 @@
 the head tracker, the statistical gaze model against rendering on every protocol and input, and
 what the eye channel costs.
 
-    .venv/bin/python benchmarks/bench_eyes.py [--seeds 7,0-4]
+    .venv/bin/python benchmarks/bench_eyes.py [--seeds 7,0-2] [--statistical 7]
 
-Seed 7 is `make eyes` (runs/eyes/) beside `make all` (runs/default/); seeds 0-4 are
+Seed 7 is `make eyes` (runs/eyes/) beside `make all` (runs/default/); seeds 0-2 are
 `make eyes-seeds` (runs/eyes-seeds/seed-N/) beside `make seeds` (runs/seeds/seed-N/). Run those
 first. Per seed:
 
@@ -18,7 +18,9 @@ first. Per seed:
   each input beside the rendered one and its 95% re-split interval, and the gaze reading's error;
 - **cost**: collect-headpose's and evaluate's compute in both runs.
 
-Writes benchmarks/results/eyes.yaml (docs/measurements.md reads it).
+`--statistical` names the seeds whose statistical run is made (default 7: each costs a
+collection). Writes benchmarks/results/eyes.yaml (docs/measurements.md reads it), keeping the
+seeds measured before that this run does not measure again.
 """
 
 from __future__ import annotations
@@ -132,9 +134,13 @@ def _seeds(text: str) -> list[int]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", default="7,0-4")
+    parser.add_argument("--seeds", default="7,0-2")
+    parser.add_argument("--statistical", default="7", help="the seeds whose statistical run is checked too")
     args = parser.parse_args()
-    summary = {}
+    checked = set(_seeds(args.statistical))
+    # The seeds measured before stay, those measured now replace theirs: the file is every seed's.
+    summary = {name: row for name, row in (yaml.safe_load(OUT.read_text()) if OUT.is_file() else {}).items()
+               if name.startswith("seed-")}
     for seed in _seeds(args.seeds):
         head_only, eyes = _runs(seed)
         for run in (head_only, eyes):
@@ -146,9 +152,13 @@ def main() -> None:
               f"{drawn['sample_moved_deg_median']:.2f} deg median; head error rms "
               f"{drawn['error_deg_rms_without_eyes']:.2f} -> "
               f"{drawn['error_deg_rms_with_eyes']:.2f} deg")
-        summary[f"seed-{seed}"] = {"eyes_drawn": drawn, "statistical": statistical(eyes, seed),
-                                   "cost": cost(head_only, eyes)}
-    checks = [value["inside"] for row in summary.values() for value in row["statistical"].values()
+        row = {"eyes_drawn": drawn, "cost": cost(head_only, eyes)}
+        if seed in checked:
+            row["statistical"] = statistical(eyes, seed)
+        elif "statistical" in summary.get(f"seed-{seed}", {}):
+            row["statistical"] = summary[f"seed-{seed}"]["statistical"]  # measured before, on these runs
+        summary[f"seed-{seed}"] = row
+    checks = [value["inside"] for row in summary.values() for value in row.get("statistical", {}).values()
               if isinstance(value, dict) and "inside" in value]
     print(f"statistical inside the rendered interval: {sum(checks)} of {len(checks)}")
     summary["inside"] = {"count": int(sum(checks)), "of": len(checks)}

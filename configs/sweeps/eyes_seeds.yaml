@@ -1,8 +1,8 @@
-# Her eyes too over seeds 0-4 (`make eyes-seeds`): the eyes run again on other afternoons, Nico
+# Her eyes too over seeds 0-2 (`make eyes-seeds`): the eyes run again on other afternoons, Nico
 # babbling anew, the same five people, her gaze read by its foveal cameras.
 name: eyes-seeds
 config: ../eyes.yaml
-seeds: [0, 1, 2, 3, 4]
+seeds: [0, 1, 2]
 stages: [babble, train-reach, point, collect-headpose, train-rbfn, evaluate]
 metrics:
   - headpose.headpose_error_deg_rms

@@ -41,13 +41,13 @@ def _cell(entry: dict | None) -> str:
 
 
 def eyes_block(s: Sources) -> str:
-    """The table: each protocol by input, the eyes run (seed 7) and the spread over seeds 0-4."""
+    """The table: each protocol by input, the eyes run (seed 7) and the spread over seeds 0-2."""
     by_input = _metrics(s, "evaluation").get("by_input")
     if not by_input:
         return "Not measured: `make eyes` and `make eyes-seeds` measure it.\n"
     paper = load_paper()
     seed = ((s.eyes.get("evaluation") or {}).get("config") or {}).get("run", {}).get("seed")
-    lines = [f"| protocol | paper (head) | input | this run (seed {seed}) [95%] | seeds 0-4: mean [95%], "
+    lines = [f"| protocol | paper (head) | input | this run (seed {seed}) [95%] | seeds 0-2: mean [95%], "
              "range |", "|---|---|---|---|---|"]
     for protocol, label in PROTOCOLS:
         reported = paper.get(f"{protocol}_accuracy")
@@ -59,7 +59,7 @@ def eyes_block(s: Sources) -> str:
     h = _metrics(s, "headpose")
     lines += ["", f"Her gaze as Nico's foveal cameras read it: {num(h.get('gaze_error_deg_rms'))}° rms "
               f"({num(h.get('gaze_error_deg_median'))}° median) against the simulator's at seed {seed}, "
-              f"{_seeds(s, 'headpose.gaze_error_deg_rms', 1.0, '°')} over seeds 0-4; read at "
+              f"{_seeds(s, 'headpose.gaze_error_deg_rms', 1.0, '°')} over seeds 0-2; read at "
               f"{pct(h.get('gaze_read_rate'))} of the samples (the head tracker: "
               f"{num(h.get('head_error_deg_rms_at_samples'))}° rms at the same samples)."]
     return "\n".join(lines) + "\n"
@@ -108,11 +108,12 @@ def _bench(bench: dict[str, Any]) -> str:
         return f"{stage['head_only_s'] / 60:.1f} / {stage['eyes_s'] / 60:.1f} min"
 
     for name, row in seeds.items():
-        drawn, gaze, cost = row["eyes_drawn"], row["statistical"]["gaze_error_deg_rms"], row["cost"]
+        drawn, cost = row["eyes_drawn"], row["cost"]
+        gaze = (row.get("statistical") or {}).get("gaze_error_deg_rms")
         lines.append(f"| {name[5:]} | {two(drawn['sample_moved_deg_median'], drawn['sample_moved_deg_p95'])} | "
                      f"{two(drawn['error_deg_rms_without_eyes'], drawn['error_deg_rms_with_eyes'])} | "
-                     f"{two(gaze['rendered'], gaze['statistical'])} | {took(cost['headpose'])} | "
-                     f"{took(cost['evaluation'])} |")
+                     f"{two(gaze['rendered'], gaze['statistical']) if gaze else 'not run'} | "
+                     f"{took(cost['headpose'])} | {took(cost['evaluation'])} |")
     inside = bench.get("inside") or {}
     lines += ["", f"The statistical mode's gaze model against rendering: {inside.get('count')} of "
               f"{inside.get('of')} (seed, input, protocol) accuracies inside the rendered run's 95% re-split "

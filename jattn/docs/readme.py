@@ -47,7 +47,7 @@ TARGETS = (
     ),
     ("eyes", "her eyes drawn and read: every protocol for each network input, the moved seat (`runs/eyes/`)",
      False, ("eyes", "evaluation")),
-    ("eyes-seeds", "`make eyes` over seeds 0-4 (`runs/eyes-seeds/`)", False, ("sweep", "eyes-seeds")),
+    ("eyes-seeds", "`make eyes` over seeds 0-2 (`runs/eyes-seeds/`)", False, ("sweep", "eyes-seeds")),
     ("measurements", "docs/measurements.md and the README's tables, from the artifacts", False, None),
     (
         "docs-check",

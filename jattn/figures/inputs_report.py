@@ -49,6 +49,13 @@ def section(headpose: dict, evaluation: dict, paper: dict) -> str | None:
         reported = paper.get(f"{protocol}_accuracy")
         lines.append(f"| {label} | {percent(reported) if reported is not None else 'not reported'} | "
                      + " | ".join(cells) + " |")
+    loops = {kind: by_input[kind]["closed_loop"] for kind in kinds[1:] if "closed_loop" in by_input[kind]}
+    if loops:
+        read = [f"{kind}: {percent(loop['read_rate'])} read, " + percent_interval(
+            loop["read_trials"]["accuracy"], loop["read_trials"]["ci_low"], loop["read_trials"]["ci_high"])
+                for kind, loop in loops.items()]
+        lines += ["", "Closed loop: where Nico could not read her eyes when her head settled, her head network "
+                  "answered; on the trials it read -- " + "; ".join(read) + "."]
     if "moved_seat_shift_m" in headpose:
         shifts = headpose["moved_seat_shift_m"].values()
         lines += ["", f"Moved seat: each caregiver sat {min(shifts) * 100:.0f}-{max(shifts) * 100:.0f} cm from "

@@ -252,10 +252,19 @@ def _by_input(arrays: dict[str, np.ndarray], kind: str) -> dict:
                               "mixed": float(arrays[f"{name}_mixed"])}
     selected = arrays.get(f"loop_selected{input_suffix(kind)}")
     if selected is not None and len(selected):
-        hits = selected == arrays["loop_looked_at"]
+        # Where Nico could not read her eyes when her head settled, its head network answers (it
+        # always has one): the closed loop as Nico would run it; and beside it, the trials it read.
+        read = selected >= 0
+        answered = np.where(read, selected, arrays["loop_selected"])
+        hits = answered == arrays["loop_looked_at"]
         low, high = wilson_interval(int(hits.sum()), len(hits))
+        read_hits = int(np.sum(selected[read] == arrays["loop_looked_at"][read]))
+        read_low, read_high = wilson_interval(read_hits, int(read.sum()))
+        on_read = read_hits / read.sum() if read.any() else float("nan")
         summary["closed_loop"] = {"rbfn": {"accuracy": float(hits.mean()), "ci_low": low, "ci_high": high},
-                                  "unread_rate": float(np.mean(selected < 0))}
+                                  "read_rate": float(read.mean()),
+                                  "read_trials": {"accuracy": float(on_read), "ci_low": read_low,
+                                                  "ci_high": read_high}}
     return summary
 
 

@@ -79,7 +79,9 @@ def run_sweep(sweep: Sweep, jobs: int, progress: Progress = no_progress,
             from joblib import Parallel, delayed
 
             workers = Parallel(n_jobs=min(jobs, len(tasks)))
-            results = workers(delayed(Leased(_run_one))(command, *task) for task in tasks)
+            # Each point computes in its worker under that worker's core lease, its stage in one
+            # process (--jobs 1): workers of its own would wait for the leases the points hold.
+            results = workers(delayed(Leased(_run_one))(command, *task, in_one_process=True) for task in tasks)
         else:
             results = [_run_one(command, *task) for task in tasks]
         for (key, point), error in zip(todo, results, strict=True):
@@ -114,13 +116,16 @@ def _share(item: Stage, sweep: str, key: str, members: list[Point], current: dic
             outcomes[member.name].reused.append(item.command)
 
 
-def _run_one(command: str, config: Config, run_dir: Path, key: str | None = None) -> str:
+def _run_one(command: str, config: Config, run_dir: Path, key: str | None = None,
+             in_one_process: bool = False) -> str:
     """Run one stage of one point (in a worker process, whose working directory may be another
     sweep's: ``run_dir`` is absolute); its one-line error, or ''. With its ``key``, the point is
     marked as soon as the stage is done, so that a sweep killed in the middle of a wave keeps
     what finished."""
+    item = stage(command)
+    one = {"jobs": 1} if in_one_process and any(option.keyword == "jobs" for option in item.options) else None
     try:
-        run_stage(stage(command), config, run_dir)
+        run_stage(item, config, run_dir, one)
         if key is not None:
             _mark_dir(run_dir, command, key)
         return ""

@@ -564,3 +564,20 @@ def test_an_explicit_config_replaces_the_files_and_names_the_sweeps_folder(tmp_p
     assert (folder("seeds", "default"), folder("seeds", "ci")) == ("seeds", "ci-seeds")
     with pytest.raises(InputError, match="no such config file"):  # the file's config: is checked either way
         load_sweep(_write(tmp_path, "config: nope.yaml\n", "y.yaml"), default)
+
+
+def test_points_run_side_by_side_compute_their_stage_in_one_process(monkeypatch, tmp_path):
+    """A point computes under its worker's core lease: a stage of its own workers (--jobs) would
+    wait for the leases the points hold, so it runs with --jobs 1 there (the same artifact)."""
+    from jattn.config import load_config
+    from jattn.sweep import runner
+
+    calls = []
+    monkeypatch.setattr(runner, "run_stage", lambda item, config, run_dir, keywords=None: calls.append(
+        (item.command, keywords)))
+    config = load_config(CI_CONFIG)
+    for command in ("collect-headpose", "babble"):
+        assert runner._run_one(command, config, tmp_path, in_one_process=True) == ""
+        assert runner._run_one(command, config, tmp_path) == ""
+    assert calls == [("collect-headpose", {"jobs": 1}), ("collect-headpose", None), ("babble", None),
+                     ("babble", None)]
