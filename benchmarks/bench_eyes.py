@@ -137,7 +137,7 @@ def main() -> None:
     parser.add_argument("--seeds", default="7,0-2")
     parser.add_argument("--statistical", default="7", help="the seeds whose statistical run is checked too")
     args = parser.parse_args()
-    checked = set(_seeds(args.statistical))
+    checked = set(_seeds(args.statistical)) if args.statistical else set()  # "": none
     # The seeds measured before stay, those measured now replace theirs: the file is every seed's.
     summary = {name: row for name, row in (yaml.safe_load(OUT.read_text()) if OUT.is_file() else {}).items()
                if name.startswith("seed-")}

@@ -22,11 +22,13 @@ def _metrics(s: Sources, artifact: str) -> dict:
 
 
 def _seeds(s: Sources, metric: str, scale: float = 100.0, unit: str = "%") -> str:
+    """Over the seeds: the mean, its t-interval for an unbounded quantity (an accuracy's would leave
+    [0, 1] over three seeds, so a rate gets its mean and range alone), and the range."""
     stats = (((s.sweeps.get("eyes-seeds") or {}).get("over_seeds")) or {}).get(metric)
     if not stats or stats.get("mean") is None:
         return "`make eyes-seeds`"
     cell = f"{scale * stats['mean']:.1f}{unit}"
-    if stats.get("ci_low") is not None:
+    if stats.get("ci_low") is not None and unit != "%":
         cell += f" [{scale * stats['ci_low']:.1f}, {scale * stats['ci_high']:.1f}]"
     if stats.get("min") is not None:
         cell += f", {scale * stats['min']:.1f}-{scale * stats['max']:.1f}"
@@ -47,8 +49,8 @@ def eyes_block(s: Sources) -> str:
         return "Not measured: `make eyes` and `make eyes-seeds` measure it.\n"
     paper = load_paper()
     seed = ((s.eyes.get("evaluation") or {}).get("config") or {}).get("run", {}).get("seed")
-    lines = [f"| protocol | paper (head) | input | this run (seed {seed}) [95%] | seeds 0-2: mean [95%], "
-             "range |", "|---|---|---|---|---|"]
+    lines = [f"| protocol | paper (head) | input | this run (seed {seed}) [95%] | seeds 0-2: mean, range |",
+             "|---|---|---|---|---|"]
     for protocol, label in PROTOCOLS:
         reported = paper.get(f"{protocol}_accuracy")
         first = (label, pct(reported) if reported else "not reported")
@@ -70,7 +72,8 @@ def section(s: Sources) -> str:
     h, e = _metrics(s, "headpose"), _metrics(s, "evaluation")
     lines = ["## Her eyes too (`make eyes`, `make eyes-seeds`: docs/eyes.md)", "",
              "Every protocol for each network input, on the samples all three can read: RBFN, 95% interval "
-             "over re-splits (the closed loop's a Wilson interval; over seeds a t-interval).", "",
+             "over re-splits (the closed loop's a Wilson interval); over seeds 0-2 the mean and range (a "
+             "t-interval of three seeds would leave [0, 1]), the gaze error's with its t-interval.", "",
              eyes_block(s)]
     if h:
         lines += ["| caregiver | gaze error, ° rms | read | her eyes in her head at the sample, median ° |",
@@ -117,6 +120,7 @@ def _bench(bench: dict[str, Any]) -> str:
     inside = bench.get("inside") or {}
     lines += ["", f"The statistical mode's gaze model against rendering: {inside.get('count')} of "
               f"{inside.get('of')} (seed, input, protocol) accuracies inside the rendered run's 95% re-split "
-              "interval. The eyes run collects 150 points per caregiver and 20 at her moved seat (the "
-              "head-only run 100), so its compute is not the eye reading's alone."]
+              "interval (the one outside: head+eyes cross-subject). The eyes run collects 150 points per "
+              "caregiver and 20 at her moved seat (the head-only run 100), and seeds 0-2's ran each stage in "
+              "one process (a sweep's points), so its compute is not the eye reading's alone."]
     return "\n".join(lines)
