@@ -35,6 +35,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from jattn.sweep.spec import parse_seeds
+
 RUNS = Path("runs")
 OUT = Path("benchmarks/results/eyes.yaml")
 PROTOCOLS = ("same_subject", "cross_subject", "mixed", "moved_seat")
@@ -124,24 +126,16 @@ def cost(head_only: Path, eyes: Path) -> dict:
                     "eyes_s": _header(eyes, stage)["compute_wall_s"]} for stage in ("headpose", "evaluation")}
 
 
-def _seeds(text: str) -> list[int]:
-    seeds = []
-    for part in text.split(","):
-        low, _, high = part.partition("-")
-        seeds += list(range(int(low), int(high or low) + 1))
-    return seeds
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", default="7,0-2")
     parser.add_argument("--statistical", default="7", help="the seeds whose statistical run is checked too")
     args = parser.parse_args()
-    checked = set(_seeds(args.statistical)) if args.statistical else set()  # "": none
+    checked = set(parse_seeds(args.statistical)) if args.statistical else set()  # "": none
     # The seeds measured before stay, those measured now replace theirs: the file is every seed's.
     summary = {name: row for name, row in (yaml.safe_load(OUT.read_text()) if OUT.is_file() else {}).items()
                if name.startswith("seed-")}
-    for seed in _seeds(args.seeds):
+    for seed in parse_seeds(args.seeds):
         head_only, eyes = _runs(seed)
         for run in (head_only, eyes):
             if not (run / "evaluation.yaml").is_file():

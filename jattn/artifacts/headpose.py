@@ -27,6 +27,16 @@ OWN, MIXED_TEST, MOVED_SEAT = 0, 1, 2
 INPUTS = ("head", "head+eyes", "ray")
 
 
+def input_slug(kind: str) -> str:
+    """An input's name where a name may not hold "+": ``head_eyes``."""
+    return kind.replace("+", "_")
+
+
+def input_suffix(kind: str) -> str:
+    """The suffix of an input's arrays and metrics (none for the head's arrays, the paper's)."""
+    return "" if kind == "head" else "__" + input_slug(kind)
+
+
 def network_input(arrays: dict[str, np.ndarray], kind: str) -> np.ndarray:
     """(N, 3) what the network reads of each sample (``INPUTS``; NaN where Nico could not read it).
     ``ray``: the point (m, robot frame) where her gaze ray, from between her eyes as Nico placed

@@ -50,8 +50,6 @@ _FORWARD = float(np.sqrt(EYE_CENTRE_DISTANCE_M**2 - _HALF**2 - EYE_DROP_M**2))
 # Her right eye first (H +x), then her left.
 EYE_CENTRES_H = np.array([[_HALF, EYE_DROP_M, _FORWARD], [-_HALF, EYE_DROP_M, _FORWARD]])
 CYCLOPEAN_H = EYE_CENTRES_H.mean(axis=0)  # where her gaze ray starts
-# The opening circle's centre, on the line from the skull's centre through each eyeball's.
-OPENING_CENTRES_H = EYE_CENTRES_H / EYE_CENTRE_DISTANCE_M * OPENING_DISTANCE_M
 
 SCLERA_RGBA = (0.93, 0.93, 0.91, 1.0)
 IRIS_RGBA = (0.28, 0.24, 0.21, 1.0)

@@ -28,17 +28,19 @@ def ci(s: Sources, artifact: str, key: str, interval: str | None = None) -> str:
     return pct(value)
 
 
-def over_seeds(s: Sources, metric: str, unit: str = "%") -> str:
-    summary = s.sweeps.get("seeds")
+def over_seeds(s: Sources, metric: str, unit: str = "%", sweep: str = "seeds", interval: bool = True) -> str:
+    """A metric over a seeds sweep's points: mean [t-interval], range; ``interval=False`` leaves the
+    interval out (an accuracy's t-interval over three seeds would leave [0, 1])."""
+    summary = s.sweeps.get(sweep)
     stats = ((summary or {}).get("over_seeds") or {}).get(metric) if summary else None
     if not stats or stats.get("mean") is None:
-        return "`make seeds`"
+        return f"`make {sweep}`"
 
     def fmt(v: float) -> str:
         return f"{100 * v:.1f}" if unit == "%" else f"{v:.2f}"
 
     cell = f"{fmt(stats['mean'])}{'%' if unit == '%' else unit if unit == '°' else ''}"
-    if stats.get("ci_low") is not None:
+    if interval and stats.get("ci_low") is not None:
         cell += f" [{fmt(stats['ci_low'])}, {fmt(stats['ci_high'])}]"
     if stats.get("min") is not None:
         cell += f", {fmt(stats['min'])}-{fmt(stats['max'])}"

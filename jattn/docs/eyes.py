@@ -6,33 +6,22 @@ from __future__ import annotations
 
 from typing import Any
 
-from jattn.docs.cells import num, pct
+from jattn.artifacts.headpose import INPUTS as ALL_INPUTS
+from jattn.artifacts.headpose import input_slug
+from jattn.docs.cells import num, over_seeds, pct
 from jattn.docs.sources import BENCHMARKS, Sources, read_yaml
 from jattn.figures.report import load_paper
 
-INPUTS = (("head", "head"), ("head+eyes", "head_eyes"), ("ray", "ray"))
+INPUTS = tuple((kind, input_slug(kind)) for kind in ALL_INPUTS)
 PROTOCOLS = (("same_subject", "same-subject (80/20)"), ("cross_subject", "cross-subject"),
              ("mixed", "mixed (100/100)"), ("closed_loop", "closed loop, her own network"),
              ("moved_seat", "moved seat: she sits 10-30 cm elsewhere"))
 BENCH = BENCHMARKS / "eyes.yaml"
+SWEEP = "eyes-seeds"
 
 
 def _metrics(s: Sources, artifact: str) -> dict:
     return ((s.eyes.get(artifact) or {}).get("metrics")) or {}
-
-
-def _seeds(s: Sources, metric: str, scale: float = 100.0, unit: str = "%") -> str:
-    """Over the seeds: the mean, its t-interval for an unbounded quantity (an accuracy's would leave
-    [0, 1] over three seeds, so a rate gets its mean and range alone), and the range."""
-    stats = (((s.sweeps.get("eyes-seeds") or {}).get("over_seeds")) or {}).get(metric)
-    if not stats or stats.get("mean") is None:
-        return "`make eyes-seeds`"
-    cell = f"{scale * stats['mean']:.1f}{unit}"
-    if stats.get("ci_low") is not None and unit != "%":
-        cell += f" [{scale * stats['ci_low']:.1f}, {scale * stats['ci_high']:.1f}]"
-    if stats.get("min") is not None:
-        cell += f", {scale * stats['min']:.1f}-{scale * stats['max']:.1f}"
-    return cell
 
 
 def _cell(entry: dict | None) -> str:
@@ -56,12 +45,13 @@ def eyes_block(s: Sources) -> str:
         first = (label, pct(reported) if reported else "not reported")
         for k, (kind, slug) in enumerate(INPUTS):
             name, theirs = first if k == 0 else ("", "")
-            lines.append(f"| {name} | {theirs} | {kind} | {_cell(by_input.get(kind, {}).get(protocol))} | "
-                         f"{_seeds(s, f'evaluation.{protocol}_accuracy__{slug}')} |")
+            spread = over_seeds(s, f"evaluation.{protocol}_accuracy__{slug}", sweep=SWEEP, interval=False)
+            here = _cell(by_input.get(kind, {}).get(protocol))
+            lines.append(f"| {name} | {theirs} | {kind} | {here} | {spread} |")
     h = _metrics(s, "headpose")
     lines += ["", f"Her gaze as Nico's foveal cameras read it: {num(h.get('gaze_error_deg_rms'))}° rms "
               f"({num(h.get('gaze_error_deg_median'))}° median) against the simulator's at seed {seed}, "
-              f"{_seeds(s, 'headpose.gaze_error_deg_rms', 1.0, '°')} over seeds 0-2; read at "
+              f"{over_seeds(s, 'headpose.gaze_error_deg_rms', '°', sweep=SWEEP)} over seeds 0-2; read at "
               f"{pct(h.get('gaze_read_rate'))} of the samples (the head tracker: "
               f"{num(h.get('head_error_deg_rms_at_samples'))}° rms at the same samples)."]
     return "\n".join(lines) + "\n"

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from joblib import Parallel, delayed
 
-from jattn.artifacts.headpose import ray_point, toy_plane_y
+from jattn.artifacts.headpose import input_suffix, ray_point, toy_plane_y
 from jattn.artifacts.rbfn import MIXED
 from jattn.config import Config
 from jattn.core.cores import Leased
@@ -157,8 +157,3 @@ def summarise(trials: list[Trial]) -> dict[str, np.ndarray]:
                                                            dtype=np.int64)
            for kind in (trials[0].selected_by_input if trials else {})},
     }
-
-
-def input_suffix(kind: str) -> str:
-    """The suffix of an input's arrays (none for the head, the paper's)."""
-    return "" if kind == "head" else "__" + kind.replace("+", "_")

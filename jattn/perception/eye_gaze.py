@@ -28,14 +28,13 @@ import cv2
 import numpy as np
 
 from jattn.core import eyes as anatomy
-from jattn.core.headset import MARKERS_H
+from jattn.core.headset import HEADSET_CENTROID_H
 from jattn.perception.camera import PinholeCamera
 from jattn.world.caregiver import head_rotation
 
-HEADSET_CENTROID_H = np.array([offset for offset, _ in MARKERS_H.values()]).mean(axis=0)
 SCLERA_MAX_SATURATION = 40  # 0-255: her skin is ~69, the sclera ~5
 SCLERA_MIN_VALUE = 110  # the sclera's shaded side is ~130
-DARK_MAX_VALUE = 110  # the iris is <= ~75, the pupil ~8
+DARK_MAX_VALUE = 110  # the iris's inside is ~35-60, the pupil ~17 (its edge, blurred, up to ~85)
 OPENING_AREA_RANGE = (0.55, 1.45)  # of the model's projected area
 MIN_IRIS_SHARE = 0.5  # of the iris's projected area
 IRIS_VALUE = 60.0  # 0-255: the iris's value under the scene's light, about
@@ -65,10 +64,6 @@ class GazeReading:
     @property
     def found(self) -> bool:
         return self.direction is not None
-
-    @property
-    def eyes(self) -> int:
-        return len(self.angles)
 
 
 def head_centre_m(head_direction: np.ndarray, headset_m: np.ndarray) -> np.ndarray:
@@ -127,7 +122,7 @@ def _one_eye(image: np.ndarray, camera: PinholeCamera, eye_centre: np.ndarray, h
              rotation: np.ndarray) -> np.ndarray | None:
     """One eye's (yaw, pitch) in her head (rad) from a foveal window, None when it cannot be read."""
     outward = (eye_centre - head_centre) / anatomy.EYE_CENTRE_DISTANCE_M
-    opening = head_centre + outward * anatomy.OPENING_DISTANCE_M
+    opening = head_centre + outward * anatomy.OPENING_DISTANCE_M  # its circle's centre
     (uv,), (depth,) = camera.project(opening[None])
     focal = float(np.sqrt(camera.K[0, 0] * camera.K[1, 1]))
     radius_px = anatomy.OPENING_RADIUS_M * focal / depth

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from jattn.core.headset import MARKER_RADIUS_M, MARKERS_H
+from jattn.core.headset import HEADSET_CENTROID_H, MARKER_RADIUS_M, MARKERS_H
 from jattn.perception.blobs import find_spots, hue_of, to_hsv
 from jattn.perception.camera import PinholeCamera
 from jattn.perception.locate import RENDERED_SPHERE_AREA_FACTOR, ball_centre_pixels
@@ -88,7 +88,7 @@ def estimate_head_pose(image_rgb: np.ndarray, camera: PinholeCamera, distance_m:
     direction = camera.R.T @ forward_camera
     if direction[2] >= 0:  # a face turned away from Nico cannot show all five markers
         return HeadPose(None, "implausible fit", error)
-    centroid_camera = rotation @ _MODEL_H.mean(axis=0) + tvec.ravel()
+    centroid_camera = rotation @ HEADSET_CENTROID_H + tvec.ravel()
     return HeadPose(direction / np.linalg.norm(direction), None, error,
                     camera.R.T @ (centroid_camera - camera.t))
 

@@ -34,10 +34,6 @@ def _shows_a_marker(rgb: tuple[float, ...]) -> bool:
     return any(may_show_as(rgb, hue) for hue in MARKER_HUES)
 
 
-def _fovea_size(scene: Scene) -> tuple[int, int]:
-    return scene.fovea_size_px
-
-
 @dataclass
 class _Window:
     centre_uv: np.ndarray  # in the whole eye image
@@ -127,10 +123,11 @@ class FaceTracker:
         for side, look in self.looks.items():
             if not look.pose.found:
                 continue
-            full = PinholeCamera.of_view(self.scene.fovea_view(side, (0, 0), _fovea_size(self.scene)))
+            width, height = self.scene.fovea_size_px
+            full = PinholeCamera.of_view(self.scene.fovea_view(side, (0, 0), (width, height)))
             centre = head_centre_m(look.pose.direction, look.pose.headset_m)
             (uv,), _ = full.project(cyclopean_m(centre, head_rotation(look.pose.direction))[None])
-            (width, height), (w, h) = _fovea_size(self.scene), FOVEA_WINDOW_PX
+            w, h = FOVEA_WINDOW_PX
             corner = (int(np.clip(round(uv[0]) - w // 2, 0, width - w)),
                       int(np.clip(round(uv[1]) - h // 2, 0, height - h)))
             view = self.scene.fovea_view(side, corner, FOVEA_WINDOW_PX)

@@ -21,7 +21,14 @@ import time
 import numpy as np
 from joblib import Parallel, delayed
 
-from jattn.artifacts.headpose import INPUTS, Samples, extraction_frame, mixed_training_rows
+from jattn.artifacts.headpose import (
+    INPUTS,
+    Samples,
+    extraction_frame,
+    input_slug,
+    input_suffix,
+    mixed_training_rows,
+)
 from jattn.artifacts.rbfn import MIXED
 from jattn.artifacts.store import Artifact
 from jattn.config import Config
@@ -32,7 +39,6 @@ from jattn.core.progress import Progress, no_progress
 from jattn.core.streams import bayes_references, evaluate_repeat, input_networks
 from jattn.evaluation import closed_loop
 from jattn.evaluation.bayes import bayes_accuracy
-from jattn.evaluation.closed_loop import input_suffix
 from jattn.evaluation.intervals import percentile_interval, wilson_interval
 from jattn.evaluation.peers import PEERS, fit_peer
 from jattn.evaluation.protocols import check_sizes, same_subject_split
@@ -109,7 +115,7 @@ def run(config: Config, headpose: Artifact, rbfn: Artifact, reach_model: Artifac
         for kind, protocols in metrics["by_input"].items():
             for protocol, entry in protocols.items():
                 if "rbfn" in entry:  # the head's too: on the samples every input reads, its own number
-                    metrics[f"{protocol}_accuracy__{kind.replace('+', '_')}"] = entry["rbfn"]["accuracy"]
+                    metrics[f"{protocol}_accuracy__{input_slug(kind)}"] = entry["rbfn"]["accuracy"]
     if from_file:
         for protocol in PROTOCOLS:
             metrics[f"{protocol}_accuracy_vs_attended"] = None

@@ -39,7 +39,6 @@ class CaregiverBody:
         self._p, self.clients, self.has_eyes = p, clients, eyes
         self.head_centre_m = np.asarray(head_centre_m, dtype=float)
         self._direction = np.array([0.0, 0.0, -1.0])
-        self._eyes = np.tile(self._direction, (2, 1))
         # Torso below the head: robot (x, y, z) half extents -> world (z, x, y) order.
         torso_half = np.array([0.18, 0.25, 0.11])  # width, height, depth (m)
         self._torso_offset = np.array([0.0, SKULL_RADIUS_M + 0.06 + torso_half[1], 0.03])
@@ -99,7 +98,6 @@ class CaregiverBody:
         drawn) to ``eyes`` (2, 3: her right, her left; unit, robot frame), else ahead in her head."""
         rotation = head_rotation(direction)
         self._direction = rotation[:, 2]
-        self._eyes = np.tile(self._direction, (2, 1)) if eyes is None else np.asarray(eyes, dtype=float)
         for client, (_, _, markers) in self._bodies.items():
             for offset, body in markers:
                 position = robot_to_world(self.head_centre_m + rotation @ offset)
@@ -112,9 +110,10 @@ class CaregiverBody:
         for client, (skull, _, _) in self._bodies.items():
             self._p.resetBasePositionAndOrientation(skull, robot_to_world(self.head_centre_m).tolist(), turned,
                                                     physicsClientId=client)
+        looks = np.tile(self._direction, (2, 1)) if eyes is None else np.asarray(eyes, dtype=float)
         centres = anatomy.eye_centres_m(self.head_centre_m, rotation)
         for client, parts in self._eye_bodies.items():
-            for centre, look, (ball, iris, pupil) in zip(centres, self._eyes, parts, strict=True):
+            for centre, look, (ball, iris, pupil) in zip(centres, looks, parts, strict=True):
                 for body, depth in ((ball, 0.0), (iris, anatomy.IRIS_DEPTH_M), (pupil, anatomy.PUPIL_DEPTH_M)):
                     position = robot_to_world(centre + depth * look).tolist()
                     self._p.resetBasePositionAndOrientation(body, position, (0, 0, 0, 1),
@@ -124,8 +123,3 @@ class CaregiverBody:
     def direction(self) -> np.ndarray:
         """Where the face points now (unit vector, robot frame). Scoring only."""
         return self._direction.copy()
-
-    @property
-    def eyes(self) -> np.ndarray:
-        """(2, 3) where her eyes look now (her right, her left; robot frame). Scoring only."""
-        return self._eyes.copy()

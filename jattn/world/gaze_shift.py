@@ -29,7 +29,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from jattn.core.eyes import cyclopean_m, eye_centres_m
+from jattn.core.geometry import slerp
 from jattn.world.caregiver import head_rotation
+from jattn.world.subjects import min_jerk
 
 SACCADE_BASE_S = 0.021  # Carpenter 1988
 SACCADE_S_PER_DEG = 0.0022
@@ -52,17 +54,17 @@ def gaze_share(turns, style: str, start_s: float, complete_s: float, amplitude_d
     share = np.zeros_like(times_s)
     reached = 0.0
     if style == "L" and complete_s > start_s:  # pursuit of the arm: on the toy as the arm stops
-        share = _min_jerk((times_s - start_s) / (complete_s - start_s))
+        share = min_jerk((times_s - start_s) / (complete_s - start_s))
         reached = 1.0
     for turn in turns[:-1]:
         goal = max(reached, turn.to_share)
         duration = SACCADE_BASE_S + SACCADE_S_PER_DEG * (goal - reached) * amplitude_deg
-        progress = _min_jerk((times_s - turn.onset_s) / duration)
+        progress = min_jerk((times_s - turn.onset_s) / duration)
         share = np.where(times_s >= turn.onset_s, reached + (goal - reached) * progress, share)
         reached = goal
     back = turns[-1]
     duration = SACCADE_BASE_S + SACCADE_S_PER_DEG * reached * amplitude_deg
-    progress = _min_jerk((times_s - back.onset_s) / duration)
+    progress = min_jerk((times_s - back.onset_s) / duration)
     return np.where(times_s >= back.onset_s, reached * (1 - progress), share)
 
 
@@ -87,18 +89,8 @@ def gaze_of(head_m: np.ndarray, head_directions: np.ndarray, share: np.ndarray, 
 
 def _fixation(to_nico: np.ndarray, to_toy: np.ndarray, share: float) -> np.ndarray:
     near, far = np.linalg.norm(to_nico), np.linalg.norm(to_toy)
-    a, b = to_nico / near, to_toy / far
-    angle = np.arccos(np.clip(a @ b, -1.0, 1.0))
-    if angle < 1e-9:
-        direction = a
-    else:
-        direction = (np.sin((1 - share) * angle) * a + np.sin(share * angle) * b) / np.sin(angle)
-    return direction * ((1 - share) * near + share * far)
+    return slerp(to_nico / near, to_toy / far, share) * ((1 - share) * near + share * far)
 
-
-def _min_jerk(s: np.ndarray) -> np.ndarray:
-    s = np.clip(s, 0.0, 1.0)
-    return 10 * s**3 - 15 * s**4 + 6 * s**5
 
 
 def episode_gaze(plan, style: str, start_s: float, times_s: np.ndarray, head_directions: np.ndarray,

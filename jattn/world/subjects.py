@@ -201,7 +201,7 @@ class HeadPlan:
         times_s = np.atleast_1d(np.asarray(times_s, dtype=float))
         share = np.zeros_like(times_s)
         for turn in self.turns:  # in order; each starts where the one before ended
-            progress = _min_jerk((times_s - turn.onset_s) / turn.duration_s)
+            progress = min_jerk((times_s - turn.onset_s) / turn.duration_s)
             share = np.where(times_s >= turn.onset_s,
                              turn.from_share + (turn.to_share - turn.from_share) * progress, share)
         directions = slerp(self.neutral, self.target, share)
@@ -224,7 +224,7 @@ def directions_of(plans: Sequence[HeadPlan], times_s: np.ndarray, counts: np.nda
         never = Turn(np.inf, 1.0, 0.0, 0.0)  # in a plan of fewer turns
         turns = [plan.turns[index] if index < len(plan.turns) else never for plan in plans]
         onset = each([turn.onset_s for turn in turns])
-        progress = _min_jerk((times_s - onset) / each([turn.duration_s for turn in turns]))
+        progress = min_jerk((times_s - onset) / each([turn.duration_s for turn in turns]))
         share = np.where(times_s >= onset, each([turn.from_share for turn in turns])
                          + each([turn.to_share - turn.from_share for turn in turns]) * progress, share)
     neutral = np.array([plan.neutral for plan in plans])[plan_of]
@@ -288,6 +288,7 @@ def episode(settings: CaregiverConfig, subject: SubjectConfig, head_m: np.ndarra
                    plan.main_turn.duration_s, plan.peak_speed_deg_s, plan)
 
 
-def _min_jerk(s: np.ndarray) -> np.ndarray:
+def min_jerk(s: np.ndarray) -> np.ndarray:
+    """The minimum-jerk profile (Flash & Hogan 1985) at progress ``s`` (clipped to [0, 1])."""
     s = np.clip(s, 0.0, 1.0)
     return 10 * s**3 - 15 * s**4 + 6 * s**5
