@@ -8,8 +8,8 @@ run:
 
 collect:
   # Nico cannot read her eyes when she looks steeply down at the near toys (her face turned from
-  # it: ~30% of M's samples, the head mover's): 150 points each leave every caregiver the
-  # protocols' 80 + 20 samples that every input can read (docs/eyes.md).
+  # it): 23-31% of the head mover M's samples over seeds 7 and 0-2 go unread. 150 points each
+  # leave every caregiver the protocols' 80 + 20 samples that every input can read (docs/eyes.md).
   samples_per_subject: 150
 
 eyes:
