@@ -70,7 +70,7 @@ include stages.mk
 .DEFAULT_GOAL := all
 STAMPS := $(foreach name,$(SECTION_NAMES),$(RUNDIR)/.config/$(name).yaml)
 
-.PHONY: all test figures fig8 tune-learners active video lint bench bench-seeds bench-sweep seeds sensitivity registry clean venv \
+.PHONY: all test figures fig8 tune-learners active video lint bench bench-seeds bench-sweep seeds sensitivity calibration calibration-worlds paper-seeds registry clean venv \
   eyes eyes-run eyes-seeds \
   measurements docs-check
 
@@ -202,6 +202,19 @@ eyes-run: $(TARGET_evaluate)
 	$(JATTN) draw evaluate $(COMMON)
 eyes-seeds: $(INSTALLED)
 	$(JATTN) sweep configs/sweeps/eyes_seeds.yaml --jobs $(JOBS)
+
+# Which world gives the paper's numbers (docs/calibration.md): the invented caregiver parameters
+# history-matched against the paper's table (configs/calibration.yaml) -> runs/calibration/
+# (calibration.yaml, figures/calibration.png, fitted.yaml, worlds.yaml); then Fig. 8's race in
+# five worlds it does not rule out beside the default's (runs/calibration-worlds/); and the
+# fitted world, configs/paper.yaml, rendered over seeds 0-2 (runs/paper-seeds/). Not part of
+# `make all`: together they cost several times its time.
+calibration: $(INSTALLED)
+	$(JATTN) calibrate configs/calibration.yaml --jobs $(JOBS)
+calibration-worlds: $(INSTALLED)
+	$(JATTN) sweep runs/calibration/worlds.yaml --jobs $(JOBS)
+paper-seeds: $(INSTALLED)
+	$(JATTN) sweep configs/sweeps/seeds.yaml --config configs/paper.yaml --name paper-seeds --seeds 0-2 --jobs $(JOBS)
 
 # Speed-up of `jattn sweep --jobs 2` over `--jobs 1` on the ci pipeline over seeds 0-3.
 bench-sweep: $(INSTALLED)

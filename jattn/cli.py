@@ -183,6 +183,36 @@ def sweep(
         raise typer.Exit(1)
 
 
+@app.command()
+def calibrate(
+    file: Annotated[Path, typer.Argument(help="Calibration file [default: the project's "
+                                         "configs/calibration.yaml].")] = None,
+    jobs: Annotated[int, typer.Option("--jobs", min=1, help="Design points run in parallel processes.")] = 1,
+    scheduler: Annotated[str | None, typer.Option("--scheduler", help="A Dask scheduler's address "
+                                                  "(tcp://host:8786) to run the design points on its "
+                                                  "workers; needs `pip install jattn[cluster]`.")] = None,
+    verbose: VerboseOpt = False, quiet: QuietOpt = False,
+) -> None:
+    """History-match the invented parameters against the paper's numbers (docs/calibration.md):
+    runs/<name>/calibration.npz/.yaml, figures/calibration.png, fitted.yaml, worlds.yaml."""
+    from jattn.calibration.history import run_calibration
+    from jattn.calibration.record import write
+    from jattn.calibration.spec import load_calibration
+    from jattn.core.paths import calibration_file, run_folder
+    from jattn.core.progress import progress_bar
+
+    calibration = load_calibration(file or calibration_file())
+    client = _dask_client(scheduler) if scheduler else None
+    try:
+        found = run_calibration(calibration, jobs, progress_bar("calibrate", quiet), client,
+                                lambda text: _say(quiet, text))
+    finally:
+        if client is not None:
+            client.close()
+    for path in write(calibration, found, run_folder(calibration.name)):
+        _say(quiet, f"wrote {path}")
+
+
 def _dask_client(address: str):
     """A client of the Dask scheduler at ``address``, or one clear line why not. A ``tls://``
     address takes its certificates from Dask's config (``distributed.comm.tls.*``; docs/sweeps.md)."""

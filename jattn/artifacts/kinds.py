@@ -96,6 +96,10 @@ LEARNERS = Kind("learners", 3, "compare-learners", (*_LEARNER_WORLD, "babble", "
 # 2: crossings of fixed levels per seed, point_s.
 ACTIVE = Kind("active", 2, "active", (*_LEARNER_WORLD, "active"), (Upstream(REACH_MODEL),))
 
+# Not a stage's: ``jattn calibrate`` writes it beside its design points (runs/<calibration>/), from
+# its calibration file, which its header records as its one section.
+CALIBRATION = Kind("calibration", 1, "calibrate", ("calibration",))
+
 KINDS: dict[str, Kind] = {kind.name: kind for kind in (
     BABBLE, REACH_MODEL, POINTING, REACH_CURVE, HEADPOSE, RBFN, EVALUATION, LEARNERS_TUNING, LEARNERS, ACTIVE)}
 

@@ -85,6 +85,11 @@ def default_config() -> Path:
     return _needed("configs/default.yaml") / _CONFIG
 
 
+def calibration_file() -> Path:
+    """The project's ``configs/calibration.yaml``: the paper's numbers against the invented parameters."""
+    return _needed("configs/calibration.yaml") / "configs" / "calibration.yaml"
+
+
 def data_file(name: str) -> Path:
     """A file of the project's ``data/`` (the paper's numbers, the reference worlds)."""
     return _needed(f"data/{name}") / "data" / name

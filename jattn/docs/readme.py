@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import re
 
+from jattn.docs.calibration import calibration_block
 from jattn.docs.cells import ci, factor, minutes, num, over_seeds, pct, run_seed, sweep_seeds
 from jattn.docs.eyes import eyes_block
 from jattn.docs.sources import Sources
@@ -48,6 +49,13 @@ TARGETS = (
     ("eyes", "her eyes drawn and read: every protocol for each network input, the moved seat (`runs/eyes/`)",
      False, ("eyes", "evaluation")),
     ("eyes-seeds", "`make eyes` over seeds 0-2 (`runs/eyes-seeds/`)", False, ("sweep", "eyes-seeds")),
+    ("calibration", "which world gives the paper's numbers: history matching (`runs/calibration/`)", False,
+     ("calibration", "calibration")),
+    ("calibration-worlds",
+     "Fig. 8's race in worlds the calibration does not rule out (`runs/calibration-worlds/`)",
+     False, ("sweep", "calibration-worlds")),
+    ("paper-seeds", "the fitted world, `configs/paper.yaml`, rendered over seeds 0-2 (`runs/paper-seeds/`)",
+     False, ("sweep", "paper-seeds")),
     ("measurements", "docs/measurements.md and the README's tables, from the artifacts", False, None),
     (
         "docs-check",
@@ -178,6 +186,9 @@ def _time(s: Sources, timing: tuple[str, str] | None) -> str:
     if kind == "eyes":  # the eyes run's collection and evaluation: what `make eyes` adds to `make all`'s
         times = [(s.eyes.get(name) or {}).get("compute_wall_s") for name in ("headpose", "evaluation")]
         return "not measured" if None in times else f"{minutes(sum(times))} (its collection and evaluation)"
+    if kind == "calibration":  # the whole calibration's wall time
+        wall_s = (((s.calibration or {}).get("metrics") or {}).get("cost") or {}).get("wall_s")
+        return "not measured" if wall_s is None else f"{minutes(wall_s)} (the calibration)"
     if kind == "stage":  # the stage's own compute, within `make all`
         wall_s = (s.headers.get(name) or {}).get("compute_wall_s")
         return "not measured" if wall_s is None else f"{minutes(wall_s)} (its stage)"
@@ -193,6 +204,7 @@ def rewrite(text: str, s: Sources) -> str:
         "results": results_block(s),
         "targets": targets_block(s),
         "eyes": eyes_block(s),
+        "calibration": calibration_block(s),
     }
     return BLOCK.sub(
         lambda match: match.group(1) + blocks.get(match.group(2), match.group(3)) + match.group(4), text

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-from jattn.docs import eyes
+from jattn.docs import calibration, eyes
 from jattn.docs.cells import minutes, num, pair, pct, run_seed
 from jattn.docs.readme import results_block, targets_block
 from jattn.docs.sources import BENCHMARKS, RUN, Sources, read_yaml, sources_section
@@ -23,6 +23,7 @@ def page(s: Sources) -> str:
         _headpose_section(s),
         _report_section(s),
         eyes.section(s),
+        calibration.section(s),
         _envs_section(s),
         _sb3_section(s),
         sources_section(s),

@@ -4,7 +4,8 @@ this machine is not the one the page was made from: the page is older than the a
 
 Its sources are the default run's artifact headers and ``report.md`` (``runs/default/``), the
 two sweeps around it (``runs/seeds/``, ``runs/caregiver/``), the eyes run and its seeds
-(``runs/eyes/``, ``runs/eyes-seeds/``) and the committed benchmark results
+(``runs/eyes/``, ``runs/eyes-seeds/``), the calibration and its two checks (``runs/calibration/``,
+``runs/paper-seeds/``, ``runs/calibration-worlds/``) and the committed benchmark results
 (``benchmarks/results/*.yaml``).
 """
 
@@ -33,7 +34,10 @@ STAGE_HEADERS = (
     "active",
 )
 SWEEPS = {"seeds": Path("runs/seeds/sweep.yaml"), "caregiver": Path("runs/caregiver/sweep.yaml"),
-          "eyes-seeds": Path("runs/eyes-seeds/sweep.yaml")}
+          "eyes-seeds": Path("runs/eyes-seeds/sweep.yaml"), "paper-seeds": Path("runs/paper-seeds/sweep.yaml"),
+          "calibration-worlds": Path("runs/calibration-worlds/sweep.yaml")}
+CALIBRATION_RUN = Path("runs/calibration/calibration.yaml")  # `make calibration` (docs/calibration.md)
+WORLDS = Path("runs/calibration-worlds")  # its points' learners.yaml: Fig. 8 across worlds
 EYES_RUN = Path("runs/eyes")  # `make eyes` (docs/eyes.md)
 EYES_HEADERS = ("headpose", "evaluation")
 BENCHMARKS = Path("benchmarks/results")
@@ -49,6 +53,8 @@ def candidate_sources(root: Path) -> list[Path]:
     """Every file this page reads, relative to ``root``, that exists there."""
     paths = [RUN / f"{name}.yaml" for name in STAGE_HEADERS] + [RUN / "report.md", *SWEEPS.values()]
     paths += [EYES_RUN / f"{name}.yaml" for name in EYES_HEADERS]
+    worlds = (root / WORLDS).glob("world-*/learners.yaml")
+    paths += [CALIBRATION_RUN, *sorted(p.relative_to(root) for p in worlds)]
     paths += sorted(p.relative_to(root) for p in (root / BENCHMARKS).glob("*.yaml"))
     return [p for p in paths if (root / p).is_file()]
 
@@ -75,6 +81,10 @@ class Sources:
         self.eyes = {name: read_yaml(root, EYES_RUN / f"{name}.yaml") for name in EYES_HEADERS
                      if EYES_RUN / f"{name}.yaml" in self.paths}
         self.clone = read_yaml(root, FRESH_CLONE) if FRESH_CLONE in self.paths else None
+        self.calibration = read_yaml(root, CALIBRATION_RUN) if CALIBRATION_RUN in self.paths else None
+        # Fig. 8's race in each world of the calibration's check, by its label (base, drawn-0, ...).
+        self.worlds = {p.parent.name.removeprefix("world-").removesuffix("_seed-0"): read_yaml(root, p)
+                       for p in self.paths if p.parent.parent == WORLDS}
 
     def metric(self, artifact: str, key: str) -> Any:
         header = self.headers.get(artifact) or {}

@@ -141,6 +141,15 @@ def load_sweep(path: Path | None, config: Path | None, seeds: tuple[int, ...] | 
         if "config" in spec:
             named = _base(path, spec["config"])
             base = config if config is not None else named
+    return build_sweep(spec, base, where, str(path) if path else "command line", seeds, overrides,
+                       name or (None if spec.get("name") else path.stem if path else None))
+
+
+def build_sweep(spec: dict[str, Any], base: Path, where: str, source: str, seeds: tuple[int, ...] | None = None,
+                overrides: list[str] | None = None, name: str | None = None) -> Sweep:
+    """The sweep a mapping of sweep keys (``config:`` aside: ``base``) describes, every point's
+    config checked; each mistake one line that begins with ``where``. ``jattn calibrate`` makes
+    its design points' sweeps here."""
     design = spec.get("design", "grid")
     if design not in DESIGNS:
         raise InputError(f"{where}: design must be one of {', '.join(DESIGNS)}, not {design!r}")
@@ -149,7 +158,7 @@ def load_sweep(path: Path | None, config: Path | None, seeds: tuple[int, ...] | 
     chosen = seeds or tuple(_ints(spec.get("seeds") or [0], where))
     stages = _stages(spec.get("stages") or DEFAULT_STAGES, where)
     metrics = _metrics(spec.get("metrics"), stages, where)
-    sweep_name = name or str(spec.get("name") or (path.stem if path else "sweep"))
+    sweep_name = name or str(spec.get("name") or "sweep")
     if not _NAME.fullmatch(sweep_name):
         raise InputError(f"{where}: name {sweep_name!r}: one plain folder name under runs/ (letters, "
                          "digits, '.', '_' and '-', not starting with '.')")
@@ -162,7 +171,7 @@ def load_sweep(path: Path | None, config: Path | None, seeds: tuple[int, ...] | 
     else:
         plans, base_values = _one_at_a_time(axes, labels, loader, where)
     points = _points(sweep_name, plans, chosen, loader, where)
-    return Sweep(sweep_name, str(path) if path else "command line", base, design, loader.fixed, plotted,
+    return Sweep(sweep_name, source, base, design, loader.fixed, plotted,
                  base_values, chosen, stages, metrics, tuple(points))
 
 

@@ -1,0 +1,1 @@
+"""Which world gives the paper's numbers: history matching of the invented parameters (``jattn calibrate``)."""
