@@ -44,8 +44,9 @@ def test_the_makefile_builds_every_stage_from_stages_mk_and_nothing_by_hand():
 
 def test_every_stage_command_comes_from_the_registry():
     commands = {command.name for command in typer.main.get_command(app).commands.values()}
-    assert commands == {stage.command for stage in registry.STAGES} | {"draw", "sweep", "export-headpose",
-                                                                        "import-headpose", "video"}
+    assert commands == {stage.command for stage in registry.STAGES} | {"draw", "sweep", "calibrate",
+                                                                        "export-headpose", "import-headpose",
+                                                                        "video"}
 
 
 def test_each_stage_declares_a_real_module_sections_and_upstream():
