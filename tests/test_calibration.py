@@ -132,8 +132,11 @@ def test_calibrate_runs_its_waves_as_sweep_points_resumes_and_writes_its_files(t
     held = meta["summaries"]["babble.hand_error_mm_median"]
     assert held["role"] == "held out" and held["fitted_simulated"] > 0
     assert meta["fitted_point"] in {"default", "w1-000", "w1-001", "w2-000"}
-    config = yaml.safe_load((folder / "fitted.yaml").read_text())
-    assert config["babble"]["extended_share"] == meta["fitted_values"]["extended_share"]
+    from jattn.config import load_config
+
+    fitted = load_config(folder / "fitted.yaml")  # a config of its own, extending the base
+    assert fitted.babble.extended_share == meta["fitted_values"]["extended_share"]
+    assert fitted.run.name == "tiny-fitted" and fitted.babble.samples == load_config(CI_CONFIG).babble.samples
     assert (folder / "figures" / "calibration.png").stat().st_size > 0
     assert yaml.safe_load((folder / "worlds.yaml").read_text())["axes"]["world"][0]["value"] == "base"
     # Run again: every point is current, and the calibration the same bytes.

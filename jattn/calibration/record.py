@@ -88,7 +88,7 @@ def _metrics(calibration: Calibration, found: dict[str, Any], fitted: int, each:
             "not_ruled_out_range_5_95": (None if spread is None else
                                          [_number(np.percentile(spread, q)) for q in (5, 95)]),
         }
-    params = calibration.parameters
+    params, targets = calibration.parameters, len(calibration.targets)
     region = {p.name: {"range": [p.low, p.high], "default": p.default,
                        "fitted": values_of(calibration, fitted_unit)[p.name],
                        **({"not_ruled_out": [round(p.scaled(float(passed[:, i].min())), 4),
@@ -111,6 +111,13 @@ def _metrics(calibration: Calibration, found: dict[str, Any], fitted: int, each:
         "fitted_point": found["labels"][fitted],
         "fitted_worst_implausibility": _number(np.nanmax(each[fitted, :len(calibration.targets)])),
         "fitted_values": values_of(calibration, fitted_unit),
+        # What stops the fitted world from matching: the target it misses most, and the
+        # parameters it presses against an end of their range (within 5% of it).
+        "fitted_worst_target": calibration.targets[int(np.nanargmax(each[fitted, :targets]))].metric,
+        "fitted_at_bounds": {p.name: ("low" if u < 0.05 else "high")
+                             for p, u in zip(params, fitted_unit, strict=True) if u < 0.05 or u > 0.95},
+        # The emulator's own least implausible world among the candidates (not simulated).
+        "least_implausible_values": values_of(calibration, found["candidates"][int(np.argmin(found["worst"]))]),
         "fitted_settings": settings_text(calibration, found, fitted),
         "summaries": by_summary,
         "parameters": region,
