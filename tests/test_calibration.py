@@ -169,3 +169,24 @@ def test_every_design_point_failing_is_one_line(tmp_path, monkeypatch, capsys):
     assert main(["calibrate", str(path), "--quiet"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "every design point failed" in err[0], err
+
+
+def test_the_paper_world_differs_from_the_default_only_in_the_calibrated_keys():
+    import dataclasses
+
+    from jattn.config import load_config
+
+    calibration = load_calibration(ROOT / "configs" / "calibration.yaml")
+    default = load_config(ROOT / "configs" / "default.yaml")
+    paper = load_config(ROOT / "configs" / "paper.yaml")
+    assert paper.run.name == "paper"
+    calibrated = set(calibration.settings({p.name: p.default for p in calibration.parameters}, default))
+    for section in (f.name for f in dataclasses.fields(default)):
+        if section not in ("run", "caregiver"):
+            assert getattr(paper, section) == getattr(default, section), section
+    for name, subject in paper.caregiver.subjects.items():
+        for field in dataclasses.fields(subject):
+            if f"caregiver.subjects.{name}.{field.name}" not in calibrated:
+                assert getattr(subject, field.name) == getattr(default.caregiver.subjects[name], field.name)
+    others = {f.name for f in dataclasses.fields(default.caregiver)} - {"subjects", "sway_sd_deg"}
+    assert all(getattr(paper.caregiver, key) == getattr(default.caregiver, key) for key in others)

@@ -97,7 +97,7 @@ def _metrics(calibration: Calibration, found: dict[str, Any], fitted: int, each:
                                                   round(p.scaled(float(np.percentile(passed[:, i], 95))), 4)]}
                           if len(passed) else {"not_ruled_out": None})}
               for i, p in enumerate(params)}
-    stage_s = _compute(calibration, found)
+    stage_s, span_s = _compute(calibration, found)
     simulations = int(np.sum(np.all(np.isfinite(runs["values"]), axis=1)))
     return {
         "method": "history matching, a Gaussian-process emulator per summary (docs/calibration.md)",
@@ -123,21 +123,28 @@ def _metrics(calibration: Calibration, found: dict[str, Any], fitted: int, each:
         "parameters": region,
         "emulator_length_scales": {s.metric: [round(float(v), 4) for v in e.length_scales]
                                    for s, e in zip(summaries, emulators, strict=True)},
-        "cost": {"wall_s": round(found["wall_s"], 1), "simulations": simulations,
+        # wall_s: this command's (a rerun finds its points current); design_wall_s: from the
+        # design's first artifact written to its last.
+        "cost": {"wall_s": round(found["wall_s"], 1), "design_wall_s": round(span_s, 1),
+                 "simulations": simulations,
                  "stage_compute_s": stage_s,
                  "compute_s_per_simulation": round(sum(stage_s.values()) / max(simulations, 1), 2)},
     }
 
 
-def _compute(calibration: Calibration, found: dict[str, Any]) -> dict[str, float]:
+def _compute(calibration: Calibration, found: dict[str, Any]) -> tuple[dict[str, float], float]:
     """Each stage's compute over the design's points, from their artifacts' headers (a stage
-    shared between points counted once: its files are the same)."""
+    shared between points counted once: its files are the same), and the wall time from the
+    first of those artifacts written to the last (the design's run, when it ran in one go)."""
+    import datetime as dt
+
     from jattn.artifacts.kinds import KINDS
     from jattn.core.paths import run_folder
     from jattn.registry import stage
 
     totals: dict[str, float] = {}
     seen: set[tuple[str, int]] = set()
+    stamps: list[dt.datetime] = []
     for command in calibration.stages:
         kind = KINDS[stage(command).kind.name]
         for label in found["labels"]:
@@ -152,7 +159,9 @@ def _compute(calibration: Calibration, found: dict[str, Any]) -> dict[str, float
                     continue
                 seen.add((command, inode))
                 totals[command] = totals.get(command, 0.0) + float(header.get("compute_wall_s") or 0.0)
-    return {k: round(v, 1) for k, v in totals.items()}
+                stamps.append(dt.datetime.strptime(str(header.get("created_utc")), "%Y-%m-%dT%H:%M:%SZ"))
+    span_s = (max(stamps) - min(stamps)).total_seconds() if stamps else 0.0
+    return {k: round(v, 1) for k, v in totals.items()}, span_s
 
 
 def _drawn(passed: np.ndarray, count: int) -> np.ndarray:

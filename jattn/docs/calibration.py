@@ -52,7 +52,8 @@ def calibration_block(s: Sources) -> str:
                      f"| {rendered} | {_pair(metric, row['not_ruled_out_range_5_95'])} |")
     lines += ["", f"Worlds not ruled out: {100 * m['not_ruled_out_fraction']:.1f}% of the plausible space "
               f"({m['design_points']} design points, {m['simulations']} simulations, "
-              f"{minutes(m['cost']['wall_s'])}). The fitted world, design point {m['fitted_point']}: "
+              f"{minutes(m['cost']['design_wall_s'])} on 2 cores). The fitted world, design point "
+              f"{m['fitted_point']}: "
               + ", ".join(f"{k} {v:.3g}" for k, v in m["fitted_values"].items()) + "."]
     return "\n".join(lines) + "\n"
 
@@ -80,7 +81,8 @@ def section(s: Sources) -> str:
                      f"| {row['fitted']:g} | {where} |")
     cost = m["cost"]
     stages = ", ".join(f"{k} {minutes(v)}" for k, v in cost["stage_compute_s"].items())
-    lines += ["", f"Cost: {minutes(cost['wall_s'])} of wall time on this machine for {cost['simulations']} "
+    lines += ["", f"Cost: {minutes(cost['design_wall_s'])} of wall time on this machine (from the design's "
+              f"first artifact to its last) for {cost['simulations']} "
               f"simulations, {cost['compute_s_per_simulation']:.0f} s of stage compute per simulation "
               f"(the stages' compute over the design, shared stages counted once: {stages}). "
               f"Failed runs: {len(m['failed_runs'])}."]
