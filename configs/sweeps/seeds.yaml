@@ -16,5 +16,6 @@ metrics:
   - evaluation.same_subject_accuracy
   - evaluation.cross_subject_accuracy
   - evaluation.mixed_accuracy
+  - evaluation.mixed_misclassified
   - evaluation.closed_loop_success_rate
   - evaluation.closed_loop_success_rate_mixed_network

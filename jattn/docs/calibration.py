@@ -65,7 +65,7 @@ def section(s: Sources) -> str:
     if not m:
         return "\n".join([*lines, "Not measured: `make calibration`, `make paper-seeds`, "
                                   "`make calibration-worlds`."])
-    lines += [f"{m['method'].capitalize()}, cutoff {m['cutoff']:g}; waves of "
+    lines += [f"{m['method'][0].upper()}{m['method'][1:]}, cutoff {m['cutoff']:g}; waves of "
               f"{' + '.join(map(str, m['waves']))} design points besides the default world, each at seeds "
               f"{', '.join(map(str, m['seeds']))}, statistical perception. Default and fitted worlds' "
               "columns are their own runs' means (not the emulator's); the rendered column is "
@@ -76,9 +76,9 @@ def section(s: Sources) -> str:
         extent = row.get("not_ruled_out")
         inner = row.get("not_ruled_out_5_95")
         where = ("ruled out everywhere" if not extent
-                 else f"{extent[0]:g} to {extent[1]:g}, {inner[0]:g} to {inner[1]:g}")
+                 else f"{extent[0]:.3g} to {extent[1]:.3g}, {inner[0]:.3g} to {inner[1]:.3g}")
         lines.append(f"| {name} | {row['range'][0]:g} to {row['range'][1]:g} | {row['default']:g} "
-                     f"| {row['fitted']:g} | {where} |")
+                     f"| {row['fitted']:.3g} | {where} |")
     cost = m["cost"]
     stages = ", ".join(f"{k} {minutes(v)}" for k, v in cost["stage_compute_s"].items())
     lines += ["", f"Cost: {minutes(cost['design_wall_s'])} of wall time on this machine (from the design's "
