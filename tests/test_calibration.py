@@ -139,6 +139,16 @@ def test_calibrate_runs_its_waves_as_sweep_points_resumes_and_writes_its_files(t
     assert fitted.run.name == "tiny-fitted" and fitted.babble.samples == load_config(CI_CONFIG).babble.samples
     assert (folder / "figures" / "calibration.png").stat().st_size > 0
     assert yaml.safe_load((folder / "worlds.yaml").read_text())["axes"]["world"][0]["value"] == "base"
+    # docs/measurements.md's section reads it (under runs/calibration/, where `make calibration` writes).
+    from jattn.docs.calibration import section
+    from jattn.docs.sources import Sources
+
+    shown = tmp_path / "runs" / "calibration"
+    shown.mkdir()
+    (shown / "calibration.yaml").write_bytes((folder / "calibration.yaml").read_bytes())
+    text = section(Sources(tmp_path))
+    assert "| reach_model.cv_rmse_mm | target | 30.00 [26.08, 33.92] |" in text
+    assert "| extended_share | 0 to 0.5 | 0.25 |" in text and "102 simulations" not in text
     # Run again: every point is current, and the calibration the same bytes.
     stamps = {p: p.stat().st_mtime_ns for p in folder.glob("world-*/*.npz")}
     before = (folder / "calibration.npz").read_bytes()

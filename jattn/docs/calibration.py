@@ -14,6 +14,7 @@ LABELS = {"evaluation.same_subject_accuracy": "same-subject", "evaluation.mixed_
           "headpose.delay_mean_s": "social delay, mean (s)", "headpose.delay_sd_s": "social delay, sd (s)",
           "evaluation.cross_subject_accuracy": "cross-subject",
           "evaluation.mixed_misclassified": "Fig. 7: mixed test samples misclassified (of 100)"}
+PROTOCOLS = (("same_subject", "same-subject"), ("cross_subject", "cross-subject"), ("mixed", "mixed"))
 FACTORS = (("rl", "reinforcement"), ("bandit", "contextual bandit"), ("passive", "passive"))
 
 
@@ -94,7 +95,32 @@ def section(s: Sources) -> str:
                   "|---|" + "---|" * len(names)]
         lines += [f"| {LABELS.get(k, k)} | " + " | ".join(f"{v:.2f}" for v in vs) + " |"
                   for k, vs in scales.items()]
-    lines += ["", _worlds(s, m)]
+    lines += ["", _check(s), "", _worlds(s, m)]
+    return "\n".join(lines)
+
+
+def _check(s: Sources) -> str:
+    """The statistical mode against rendering at the fitted world, at the seeds both ran."""
+    seeds = sorted(seed for mode, seed in s.fitted if mode == "statistical" and ("rendered", seed) in s.fitted)
+    if not seeds:
+        return "The statistical mode against rendering at the fitted world: not measured (`make paper-seeds`)."
+    lines = ["The statistical mode against rendering at the fitted world, seed by seed (the design point's "
+             "statistical runs; `configs/paper.yaml` rendered, with its 95% re-split interval):", "",
+             "| seed | protocol | rendered [95%] | statistical | inside |", "|---|---|---|---|---|"]
+    inside = total = 0
+    for seed in seeds:
+        rendered = (s.fitted[("rendered", seed)].get("evaluation") or {}).get("metrics") or {}
+        statistical = (s.fitted[("statistical", seed)].get("evaluation") or {}).get("metrics") or {}
+        for key, label in PROTOCOLS:
+            value, low, high = (rendered.get(f"{key}_accuracy{end}") for end in ("", "_ci_low", "_ci_high"))
+            theirs = statistical.get(f"{key}_accuracy")
+            if None in (value, low, high, theirs):
+                continue
+            hit = low <= theirs <= high
+            inside, total = inside + hit, total + 1
+            lines.append(f"| {seed} | {label} | {100 * value:.1f}% [{100 * low:.1f}, {100 * high:.1f}] "
+                         f"| {100 * theirs:.1f}% | {'yes' if hit else 'no'} |")
+    lines += ["", f"{inside} of {total} statistical accuracies inside the rendered run's interval."]
     return "\n".join(lines)
 
 

@@ -54,9 +54,21 @@ def candidate_sources(root: Path) -> list[Path]:
     paths = [RUN / f"{name}.yaml" for name in STAGE_HEADERS] + [RUN / "report.md", *SWEEPS.values()]
     paths += [EYES_RUN / f"{name}.yaml" for name in EYES_HEADERS]
     worlds = (root / WORLDS).glob("world-*/learners.yaml")
-    paths += [CALIBRATION_RUN, *sorted(p.relative_to(root) for p in worlds)]
+    paths += [*fitted_runs(root), CALIBRATION_RUN, *sorted(p.relative_to(root) for p in worlds)]
     paths += sorted(p.relative_to(root) for p in (root / BENCHMARKS).glob("*.yaml"))
     return [p for p in paths if (root / p).is_file()]
+
+
+def fitted_runs(root: Path) -> list[Path]:
+    """The calibration's fitted world's evaluation and collection headers: its statistical design
+    point's (one per seed) and the same world rendered (``runs/paper-seeds/``), seed by seed."""
+    fitted = ((read_yaml(root, CALIBRATION_RUN) or {}).get("metrics") or {}).get("fitted_point")
+    if not fitted:
+        return []
+    statistical = sorted((root / CALIBRATION_RUN.parent).glob(f"world-{fitted}_seed-*"))
+    rendered = sorted((root / "runs" / "paper-seeds").glob("seed-*"))
+    return [(folder / f"{name}.yaml").relative_to(root) for folder in (*statistical, *rendered)
+            for name in ("headpose", "evaluation")]
 
 
 def read_yaml(root: Path, path: Path) -> Any:
@@ -82,6 +94,12 @@ class Sources:
                      if EYES_RUN / f"{name}.yaml" in self.paths}
         self.clone = read_yaml(root, FRESH_CLONE) if FRESH_CLONE in self.paths else None
         self.calibration = read_yaml(root, CALIBRATION_RUN) if CALIBRATION_RUN in self.paths else None
+        # The fitted world seed by seed: (statistical or rendered, seed) -> artifact -> header.
+        self.fitted: dict[tuple[str, int], dict[str, Any]] = {}
+        for path in (p for p in fitted_runs(root) if p in self.paths):
+            mode = "statistical" if path.parts[1] == CALIBRATION_RUN.parts[1] else "rendered"
+            seed = int(path.parent.name.rpartition("seed-")[2])
+            self.fitted.setdefault((mode, seed), {})[path.stem] = read_yaml(root, path)
         # Fig. 8's race in each world of the calibration's check, by its label (base, drawn-0, ...).
         self.worlds = {p.parent.name.removeprefix("world-").removesuffix("_seed-0"): read_yaml(root, p)
                        for p in self.paths if p.parent.parent == WORLDS}
