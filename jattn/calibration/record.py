@@ -91,11 +91,7 @@ def _metrics(calibration: Calibration, found: dict[str, Any], fitted: int, each:
     params, targets = calibration.parameters, len(calibration.targets)
     region = {p.name: {"range": [p.low, p.high], "default": p.default,
                        "fitted": values_of(calibration, fitted_unit)[p.name],
-                       **({"not_ruled_out": [round(p.scaled(float(passed[:, i].min())), 4),
-                                             round(p.scaled(float(passed[:, i].max())), 4)],
-                           "not_ruled_out_5_95": [round(p.scaled(float(np.percentile(passed[:, i], 5))), 4),
-                                                  round(p.scaled(float(np.percentile(passed[:, i], 95))), 4)]}
-                          if len(passed) else {"not_ruled_out": None})}
+                       **_extent(p, passed[:, i] if len(passed) else None)}
               for i, p in enumerate(params)}
     stage_s, span_s = _compute(calibration, found)
     simulations = int(np.sum(np.all(np.isfinite(runs["values"]), axis=1)))
@@ -130,6 +126,15 @@ def _metrics(calibration: Calibration, found: dict[str, Any], fitted: int, each:
                  "stage_compute_s": stage_s,
                  "compute_s_per_simulation": round(sum(stage_s.values()) / max(simulations, 1), 2)},
     }
+
+
+def _extent(parameter, column: np.ndarray | None) -> dict[str, Any]:
+    """Where along ``parameter`` the worlds not ruled out lie: all of them, and 5-95%."""
+    if column is None:
+        return {"not_ruled_out": None}
+    at = lambda unit: round(parameter.scaled(float(unit)), 4)  # noqa: E731
+    return {"not_ruled_out": [at(column.min()), at(column.max())],
+            "not_ruled_out_5_95": [at(np.percentile(column, q)) for q in (5, 95)]}
 
 
 def _compute(calibration: Calibration, found: dict[str, Any]) -> tuple[dict[str, float], float]:
