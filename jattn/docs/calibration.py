@@ -39,7 +39,8 @@ def calibration_block(s: Sources) -> str:
     m = (s.calibration or {}).get("metrics")
     if not m:
         return "Not measured: `make calibration` measures it.\n"
-    lines = ["| the paper's | role | paper [its sampling 95%] | default world | fitted world, statistical "
+    lines = ["| the paper's | role | paper [its sampling 95%] | default world, statistical (seeds 0-1) "
+             "| fitted world, statistical "
              "(seeds 0-1) | fitted world, rendered (seeds 0-2: mean, range) | worlds not ruled out (5-95%) |",
              "|---|---|---|---|---|---|---|"]
     for metric, row in m["summaries"].items():
