@@ -14,6 +14,8 @@ from jattn.calibration.spec import load_calibration
 from jattn.cli import main
 from tests.conftest import CI_CONFIG, ROOT
 
+PAPER_CALIBRATION = ROOT / "configs" / "calibrations" / "paper.yaml"
+
 # The smallest pipeline that has a number to match: babbling and the reach model at the sweeps'
 # test size, one invented knob that moves the reach model's error.
 TINY = f"""name: tiny
@@ -46,7 +48,7 @@ def _file(tmp_path: Path, text: str = TINY, **replace: str) -> Path:
 
 
 def test_the_projects_calibration_file_loads_and_its_default_world_is_the_default_config():
-    calibration = load_calibration(ROOT / "configs" / "calibration.yaml")
+    calibration = load_calibration(PAPER_CALIBRATION)
     assert [s.metric for s in calibration.held_out] == ["evaluation.cross_subject_accuracy",
                                                         "evaluation.mixed_misclassified"]
     base = calibration.base_config()
@@ -59,7 +61,7 @@ def test_the_projects_calibration_file_loads_and_its_default_world_is_the_defaul
 
 
 def test_settings_scale_shift_and_spread_the_subjects_values():
-    calibration = load_calibration(ROOT / "configs" / "calibration.yaml")
+    calibration = load_calibration(PAPER_CALIBRATION)
     base = calibration.base_config()
     values = {p.name: p.default for p in calibration.parameters}
     values.update(seat_scale=2.0, head_share_spread=0.5, head_share_shift=0.1, latency_shift_s=-0.2)
@@ -74,7 +76,7 @@ def test_settings_scale_shift_and_spread_the_subjects_values():
 
 
 def test_the_paper_sampling_errors():
-    calibration = load_calibration(ROOT / "configs" / "calibration.yaml")
+    calibration = load_calibration(PAPER_CALIBRATION)
     errors = {s.metric: s.paper_sd for s in (*calibration.targets, *calibration.held_out)}
     assert errors["evaluation.same_subject_accuracy"] == pytest.approx(np.sqrt(0.95 * 0.05 / 100))
     assert errors["evaluation.mixed_misclassified"] == pytest.approx(np.sqrt(100 * 0.15 * 0.85))
@@ -186,7 +188,7 @@ def test_the_paper_world_differs_from_the_default_only_in_the_calibrated_keys():
 
     from jattn.config import load_config
 
-    calibration = load_calibration(ROOT / "configs" / "calibration.yaml")
+    calibration = load_calibration(PAPER_CALIBRATION)
     default = load_config(ROOT / "configs" / "default.yaml")
     paper = load_config(ROOT / "configs" / "paper.yaml")
     assert paper.run.name == "paper"

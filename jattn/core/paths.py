@@ -86,8 +86,9 @@ def default_config() -> Path:
 
 
 def calibration_file() -> Path:
-    """The project's ``configs/calibration.yaml``: the paper's numbers against the invented parameters."""
-    return _needed("configs/calibration.yaml") / "configs" / "calibration.yaml"
+    """The project's ``configs/calibrations/paper.yaml``: the paper's numbers against the invented
+    parameters."""
+    return _needed("configs/calibrations/paper.yaml") / "configs" / "calibrations" / "paper.yaml"
 
 
 def data_file(name: str) -> Path:

@@ -14,7 +14,8 @@ from tests.conftest import ROOT
 DEFAULT = ROOT / "configs" / "default.yaml"
 
 
-CONFIGS = sorted(path for path in (ROOT / "configs").rglob("*.yaml") if "sweeps" not in path.parts)
+CONFIGS = sorted(path for path in (ROOT / "configs").rglob("*.yaml")
+                 if not {"sweeps", "calibrations"} & set(path.parts))
 
 
 @pytest.mark.parametrize("path", CONFIGS, ids=lambda p: str(p.relative_to(ROOT)))

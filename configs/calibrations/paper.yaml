@@ -7,7 +7,7 @@
 # (configs/paper.yaml is the fitted world, for whoever wants it).
 name: calibration
 fitted_run: paper   # run.name of the fitted world (configs/paper.yaml)
-config: default.yaml
+config: ../default.yaml
 # The cheap world: her tracking drawn from the tracker model calibrated on her rendered frames
 # (validated against rendered at the default world: benchmarks/bench_statistical.py, and here
 # again at the fitted world over three seeds, docs/calibration.md), the evaluation at a sweep's
