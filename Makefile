@@ -204,13 +204,13 @@ eyes-seeds: $(INSTALLED)
 	$(JATTN) sweep configs/sweeps/eyes_seeds.yaml --jobs $(JOBS)
 
 # Which world gives the paper's numbers (docs/calibration.md): the invented caregiver parameters
-# history-matched against the paper's table (configs/calibrations/paper.yaml) -> runs/calibration/
+# history-matched against the paper's table (configs/calibrations/doniec2006.yaml) -> runs/calibration/
 # (calibration.yaml, figures/calibration.png, fitted.yaml, worlds.yaml); then Fig. 8's race in
 # five worlds it does not rule out beside the default's (runs/calibration-worlds/); and the
 # fitted world, configs/paper.yaml, rendered over seeds 0-2 (runs/paper-seeds/). Not part of
 # `make all`: together they cost several times its time.
 calibration: $(INSTALLED)
-	$(JATTN) calibrate configs/calibrations/paper.yaml --jobs $(JOBS)
+	$(JATTN) calibrate configs/calibrations/doniec2006.yaml --jobs $(JOBS)
 calibration-worlds: $(INSTALLED)
 	$(JATTN) sweep runs/calibration/worlds.yaml --jobs $(JOBS)
 paper-seeds: $(INSTALLED)

@@ -1,4 +1,4 @@
-# The fitted world: the design point of `make calibration` (configs/calibrations/paper.yaml) whose own
+# The fitted world: the design point of `make calibration` (configs/calibrations/doniec2006.yaml) whose own
 # runs were least implausible against the paper's same-subject and mixed accuracies and social
 # delay (docs/calibration.md). It is not the default world and was not made from the literature:
 # it is the answer to "which plausible world gives the paper's numbers?", for whoever wants to run

@@ -186,7 +186,7 @@ def sweep(
 @app.command()
 def calibrate(
     file: Annotated[Path, typer.Argument(help="Calibration file [default: the project's "
-                                         "configs/calibrations/paper.yaml].")] = None,
+                                         "configs/calibrations/doniec2006.yaml].")] = None,
     jobs: Annotated[int, typer.Option("--jobs", min=1, help="Design points run in parallel processes.")] = 1,
     scheduler: Annotated[str | None, typer.Option("--scheduler", help="A Dask scheduler's address "
                                                   "(tcp://host:8786) to run the design points on its "

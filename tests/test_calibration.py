@@ -14,7 +14,7 @@ from jattn.calibration.spec import load_calibration
 from jattn.cli import main
 from tests.conftest import CI_CONFIG, ROOT
 
-PAPER_CALIBRATION = ROOT / "configs" / "calibrations" / "paper.yaml"
+PAPER_CALIBRATION = ROOT / "configs" / "calibrations" / "doniec2006.yaml"
 
 # The smallest pipeline that has a number to match: babbling and the reach model at the sweeps'
 # test size, one invented knob that moves the reach model's error.

@@ -1,4 +1,4 @@
-"""A calibration file (``configs/calibrations/paper.yaml``): which invented parameters, within which
+"""A calibration file (``configs/calibrations/doniec2006.yaml``): which invented parameters, within which
 plausible ranges, against which of the paper's numbers, with which held out.
 
     name: calibration             # runs/<name>/: the design points and calibration.npz/.yaml
@@ -47,7 +47,7 @@ ACTIONS = ("key", "scale", "shift", "spread")
 ERRORS = ("binomial", "count", "mean", "sd")
 STAGES_DEFAULT = ("babble", "train-reach", "point", "collect-headpose", "train-rbfn", "evaluate")
 MAX_DESIGN_POINTS = 1000
-CALIBRATION_FILE = "pass a calibration file (configs/calibrations/paper.yaml)"
+CALIBRATION_FILE = "pass a calibration file (configs/calibrations/doniec2006.yaml)"
 
 
 @dataclass(frozen=True)

@@ -86,9 +86,9 @@ def default_config() -> Path:
 
 
 def calibration_file() -> Path:
-    """The project's ``configs/calibrations/paper.yaml``: the paper's numbers against the invented
+    """The project's ``configs/calibrations/doniec2006.yaml``: the paper's numbers against the invented
     parameters."""
-    return _needed("configs/calibrations/paper.yaml") / "configs" / "calibrations" / "paper.yaml"
+    return _needed("configs/calibrations/doniec2006.yaml") / "configs" / "calibrations" / "doniec2006.yaml"
 
 
 def data_file(name: str) -> Path:
