@@ -65,8 +65,10 @@ class CollectConfig:
 class RbfnConfig:
     """``train-rbfn``: the joint-attention network and its (spread, goal) selection (docs/design.md §6)."""
 
-    spreads: tuple[float, ...] = bounded(gt=0, default=(0.02, 0.03, 0.05, 0.08, 0.12, 0.2, 0.3, 0.5, 0.8))
-    goals: tuple[float, ...] = bounded(ge=0, default=(0.0, 1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2))
+    spreads: tuple[float, ...] = bounded(gt=0, min_length=1,
+                                         default=(0.02, 0.03, 0.05, 0.08, 0.12, 0.2, 0.3, 0.5, 0.8))
+    goals: tuple[float, ...] = bounded(ge=0, min_length=1,
+                                       default=(0.0, 1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2))
     folds: int = bounded(ge=2, le=20, default=5)
     max_units: int = bounded(ge=1, le=100_000, default=1000)
     mixed_train_samples: int = bounded(ge=1, le=100_000, default=100)
@@ -80,10 +82,10 @@ class EvaluateConfig:
     same_subject_test: int = bounded(ge=1, le=100_000, default=20)
     repeats: int = bounded(ge=1, le=10_000, default=20)
     peer_folds: int = bounded(ge=2, le=20, default=5)
-    knn_neighbours: tuple[int, ...] = bounded(ge=1, default=(1, 3, 5, 9))
-    svc_c: tuple[float, ...] = bounded(gt=0, default=(1.0, 10.0, 100.0))
-    svc_gamma: tuple[float, ...] = bounded(gt=0, default=(10.0, 100.0, 1000.0))
-    logistic_c: tuple[float, ...] = bounded(gt=0, default=(1.0, 10.0, 100.0, 1000.0))
+    knn_neighbours: tuple[int, ...] = bounded(ge=1, min_length=1, default=(1, 3, 5, 9))
+    svc_c: tuple[float, ...] = bounded(gt=0, min_length=1, default=(1.0, 10.0, 100.0))
+    svc_gamma: tuple[float, ...] = bounded(gt=0, min_length=1, default=(10.0, 100.0, 1000.0))
+    logistic_c: tuple[float, ...] = bounded(gt=0, min_length=1, default=(1.0, 10.0, 100.0, 1000.0))
     bayes_draws: int = bounded(ge=10, le=1_000_000, default=400)
     bayes_test_poses: int = bounded(ge=10, le=1_000_000, default=3000)
     closed_loop_trials: int = bounded(ge=0, le=100_000, default=100)
@@ -157,8 +159,8 @@ class ActiveConfig:
     """``active``: the toy-choice policies against uniform on one statistical world per seed."""
 
     seeds: tuple[int, ...] = bounded(ge=0, min_length=1, default=(0, 1, 2, 3, 4))
-    policies: tuple[Literal["uniform", "margin", "committee", "balanced"], ...] = (
-        "uniform", "margin", "committee", "balanced")
+    policies: tuple[Literal["uniform", "margin", "committee", "balanced"], ...] = bounded(
+        min_length=1, default=("uniform", "margin", "committee", "balanced"))
     budget: int = bounded(ge=2, le=10_000, default=100)  # points per caregiver (the paper's 100)
     checkpoints: tuple[int, ...] = bounded(ge=2, min_length=1, default=(5, 10, 20, 30, 50, 75, 100))
     test_trials_per_subject: int = bounded(ge=1, le=100_000, default=100)
