@@ -123,6 +123,9 @@ def _apply_override(raw: dict[str, Any], item: str, label: str, check: bool = Fa
         value = yaml.safe_load(text) if text.strip() else None
     except yaml.YAMLError as exc:
         raise InputError(f"{label}: the value is not valid YAML") from exc
+    except RecursionError:  # lists or mappings nested deeper than PyYAML's parser recurses
+        raise InputError(f"{label}: the value is nested too deeply; give a number, a string or a "
+                         "flat list") from None
     except ValueError as exc:  # YAML, but no value (a date out of range, an int of 4300+ digits)
         raise InputError(f"{label}: the value cannot be read ({str(exc).split(';')[0]})") from None
     parts = key.strip().split(".")
@@ -193,7 +196,7 @@ def _coerce(hint: Any, value: Any, key: str, path: Path, bounds: Any) -> Any:
     if origin is Literal:
         if value not in args:
             choices = ", ".join(map(str, args))
-            raise InputError(f"{path}: {key} must be one of {choices}, got {value!r}")
+            raise InputError(f"{path}: {key} must be one of {choices}, got {_echo(value)}")
         return value
     if origin is dict:
         if not isinstance(value, dict):
@@ -228,7 +231,7 @@ def _scalar(hint: type, value: Any, key: str, path: Path, bounds: Any) -> Any:
     else:  # pragma: no cover - a schema bug, not user input
         raise TypeError(f"unsupported config type {hint} for {key}")
     if not ok:
-        raise InputError(f"{path}: {key} must be {hint.__name__}, got {_kind(value)} {value!r}")
+        raise InputError(f"{path}: {key} must be {hint.__name__}, got {_kind(value)} {_echo(value)}")
     if hint is float and not math.isfinite(value):
         raise InputError(f"{path}: {key} must be a finite number, got {'NaN' if value != value else value}")
     if hint in (int, float):
@@ -246,6 +249,16 @@ def _shown(value: float) -> str:
     if isinstance(value, int) and abs(value) >= 10**30:
         return f"an integer of {int(math.log10(abs(value))) + 1} digits"
     return str(value)
+
+
+def _echo(value: Any, limit: int = 60) -> str:
+    """A value as an error line shows it: its repr, cut to ``limit`` characters (a mapping nested
+    a thousand deep, or a list of a million items, is not echoed whole)."""
+    try:
+        text = repr(value)
+    except RecursionError:
+        text = "<nested too deeply to show>"
+    return text if len(text) <= limit else text[:limit] + "..."
 
 
 def _join(where: str, name: str) -> str:

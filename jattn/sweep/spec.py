@@ -157,7 +157,7 @@ def build_sweep(spec: dict[str, Any], base: Path, where: str, source: str, seeds
     fixed = tuple(_strings(spec.get("set") or [], where, "set"))
     chosen = seeds or tuple(_ints(spec.get("seeds") or [0], where))
     stages = _stages(spec.get("stages") or DEFAULT_STAGES, where)
-    metrics = _metrics(spec.get("metrics"), stages, where)
+    metrics = _metrics(spec.get("metrics"), stages, where, bool(axes))
     sweep_name = name or str(spec.get("name") or "sweep")
     if not _NAME.fullmatch(sweep_name):
         raise InputError(f"{where}: name {sweep_name!r}: one plain folder name under runs/ (letters, "
@@ -364,12 +364,17 @@ def _stages(values: Any, where: str) -> tuple[str, ...]:
     return tuple(command for command in known if command in values)
 
 
-def _metrics(values: Any, stages: tuple[str, ...], where: str) -> tuple[str, ...]:
+def _metrics(values: Any, stages: tuple[str, ...], where: str, axes: bool) -> tuple[str, ...]:
     """``<artifact>.<metric>`` names, each of an artifact a stage of the sweep writes (without
-    ``metrics:``, the default metrics the stages write)."""
+    ``metrics:``, the default metrics the stages write; a sweep with ``axes`` needs at least one)."""
     written = [stage(command).artifact for command in stages if stage(command).artifact]
     if not values:
-        return tuple(name for name in DEFAULT_METRICS if name.partition(".")[0] in written)
+        chosen = tuple(name for name in DEFAULT_METRICS if name.partition(".")[0] in written)
+        if not chosen and axes:  # axes to summarise and plot, and nothing to summarise: say so now
+            raise InputError(f"{where}: metrics: the stages ({', '.join(stages)}) write none of the default "
+                             f"metrics (the evaluation's accuracies); list the ones to report, e.g. "
+                             f"metrics: [{written[0] if written else 'babble'}.<metric>]")
+        return chosen
     for name in _strings(values, where, "metrics"):
         artifact, dot, key = name.partition(".")
         if not (dot and key):
