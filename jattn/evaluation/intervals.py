@@ -35,6 +35,20 @@ def t_interval(values: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return mean, mean - half, mean + half
 
 
+SHARE_EDGE = 0.005  # a share of 0 or 1 is moved in by this to have a logit
+
+
+def share_interval(values: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The mean over the first axis (seeds) of shares in [0, 1] (accuracies, success rates) and a
+    95% interval that stays inside (0, 1): the Student-t interval of their logits, mapped back. A
+    t-interval of the shares themselves leaves [0, 1] when they are few, spread or near an end."""
+    from scipy.special import expit, logit
+
+    values = np.asarray(values, dtype=float)
+    _, low, high = t_interval(logit(np.clip(values, SHARE_EDGE, 1 - SHARE_EDGE)))
+    return values.mean(axis=0), expit(low), expit(high)
+
+
 def crossing(checkpoints: np.ndarray, curve: np.ndarray, level: float) -> float | None:
     """Where a learning curve first reaches ``level``: log-linear between checkpoints, the
     checkpoint itself when it is the first at or above; None if it never does."""

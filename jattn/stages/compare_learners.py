@@ -48,7 +48,7 @@ from jattn.config import Config
 from jattn.core.cores import Leased
 from jattn.core.progress import Progress, no_progress
 from jattn.evaluation.censored import MIN_SEEDS, crossings_of, factor_summary, level_summary
-from jattn.evaluation.intervals import t_interval
+from jattn.evaluation.intervals import share_interval
 from jattn.race import course as courses
 from jattn.race import registry
 from jattn.race.control import CONTROLS, control_curves
@@ -119,8 +119,9 @@ def run(config: Config, reach_model: Artifact, jobs: int | None = None, progress
 
 
 def _interval(values: np.ndarray) -> dict:
-    """The mean over seeds and its 95% t-interval; no interval below ``MIN_SEEDS`` seeds."""
-    mean, low, high = t_interval(values)
+    """An accuracy's mean over seeds and its 95% interval (on the logit scale, so that it stays in
+    [0, 1]: ``share_interval``); no interval below ``MIN_SEEDS`` seeds."""
+    mean, low, high = share_interval(values)
     if len(values) < MIN_SEEDS:
         return {"mean": float(mean), "low": None, "high": None, "seeds": len(values)}
     return {"mean": float(mean), "low": float(low), "high": float(high), "seeds": len(values)}

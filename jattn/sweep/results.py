@@ -14,7 +14,8 @@ import yaml
 from jattn.artifacts.provenance import git_state
 from jattn.artifacts.store import atomic_write_bytes, read_header
 from jattn.core.paths import run_folder
-from jattn.evaluation.intervals import t_interval
+from jattn.evaluation.censored import MIN_SEEDS
+from jattn.evaluation.intervals import share_interval, t_interval
 from jattn.sweep.runner import Outcome
 from jattn.sweep.spec import Sweep
 
@@ -68,16 +69,24 @@ def _header(sweep: Sweep, outcome: Outcome, artifact: str, cache: dict[str, dict
     return cache[artifact]
 
 
-def interval(values: list[float]) -> dict[str, float | int | None]:
-    """Mean and 95% t-interval of the mean over seeds (``t_interval``), with their sd, min and max
-    (n, and no interval below two)."""
+def is_share(metric: str) -> bool:
+    """Whether a metric is a share in [0, 1] by its name: an accuracy or a rate (``_rate``)."""
+    key = metric.partition(".")[2] or metric
+    return "accuracy" in key or key.endswith("_rate") or "_rate_" in key
+
+
+def interval(values: list[float], share: bool = False) -> dict[str, float | int | None]:
+    """Mean and 95% interval of the mean over seeds, with their sd, min and max (n): a t-interval
+    (``t_interval``), on the logit scale for a ``share`` so that it stays in [0, 1]
+    (``share_interval``); no interval below ``MIN_SEEDS`` seeds (one of two seeds is no interval)."""
     data = np.array([v for v in values if v is not None], dtype=float)
     if not len(data):
         return {"n": 0, "mean": None, "ci_low": None, "ci_high": None, "sd": None, "min": None, "max": None}
-    mean, low, high = (float(end) for end in t_interval(data))
+    mean, low, high = (float(end) for end in (share_interval if share else t_interval)(data))
     spread = {"min": float(data.min()), "max": float(data.max())}
-    if len(data) < 2:  # sweep.yaml writes no interval for one seed (t_interval's is the mean itself)
-        return {"n": 1, "mean": mean, "ci_low": None, "ci_high": None, "sd": None, **spread}
+    if len(data) < MIN_SEEDS:
+        return {"n": int(len(data)), "mean": mean, "ci_low": None, "ci_high": None,
+                "sd": float(data.std(ddof=1)) if len(data) > 1 else None, **spread}
     return {"n": int(len(data)), "mean": mean, "ci_low": low, "ci_high": high, "sd": float(data.std(ddof=1)),
             **spread}
 
@@ -126,9 +135,11 @@ def _summaries(sweep: Sweep, rows: list[tuple[Outcome, dict]]) -> dict[str, Any]
     """Per metric: over all points when there are no axes, else per axis and value (over the
     points on that axis: one at a time, those varying it and the base)."""
     if not sweep.axes:
-        return {metric: interval([values[metric] for _, values in rows]) for metric in sweep.metrics}
+        return {metric: interval([values[metric] for _, values in rows], is_share(metric))
+                for metric in sweep.metrics}
     return {axis: {str(value): {metric: interval([v[metric] for o, v in rows
-                                                  if axis in o.point.on_axes and o.point.values[axis] == value])
+                                                  if axis in o.point.on_axes and o.point.values[axis] == value],
+                                                 is_share(metric))
                                 for metric in sweep.metrics}
                    for value in sweep.axes[axis]}
             for axis in sweep.axes}

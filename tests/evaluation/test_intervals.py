@@ -52,3 +52,29 @@ def test_a_factor_is_a_lower_bound_where_only_the_baseline_falls_short_and_absen
     assert record["more_than"] and record["seeds_reached"] == 1 and record["active_seeds_reached"] == 2
     assert record["mean"] == pytest.approx(np.sqrt(100.0 * 200.0))
     assert not factor_summary(np.array([30.0]), np.array([10.0]), 100.0)["more_than"]
+
+
+def test_a_share_interval_stays_in_0_1_where_the_t_interval_leaves_it():
+    from jattn.evaluation.intervals import share_interval
+
+    # Few, spread shares near an end: the plain t-interval leaves [0, 1] on both sides.
+    values = np.array([[0.99, 0.02], [0.60, 0.30], [1.00, 0.01]])
+    _, t_low, t_high = t_interval(values)
+    assert t_high[0] > 1 and t_low[1] < 0
+    mean, low, high = share_interval(values)
+    assert np.all((0 < low) & (low < high) & (high < 1))
+    assert np.array_equal(mean, values.mean(axis=0))  # the mean is the shares' own
+    assert np.all((low <= mean) & (mean <= high))
+
+
+def test_a_sweeps_accuracy_interval_is_bounded_and_none_below_three_seeds():
+    from jattn.sweep.results import interval, is_share
+
+    assert is_share("evaluation.mixed_accuracy") and is_share("evaluation.closed_loop_success_rate")
+    assert is_share("evaluation.mixed_accuracy__ray") and not is_share("evaluation.mixed_misclassified")
+    assert not is_share("headpose.delay_mean_s")
+    wide = interval([0.99, 0.55, 1.0], share=True)
+    assert 0 < wide["ci_low"] < wide["ci_high"] < 1
+    two = interval([0.565, 0.2], share=True)  # issue 39's "0.565 [-0.49, 1.62]" from two seeds
+    assert two["n"] == 2 and two["ci_low"] is None and two["ci_high"] is None
+    assert two["mean"] == pytest.approx(0.3825)
