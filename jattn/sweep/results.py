@@ -111,7 +111,10 @@ def write_results(sweep: Sweep, outcomes: list[Outcome], wall_s: float) -> list[
     summary = {
         "sweep": sweep.describe(),
         "git": git_state(),
-        "wall_s": round(wall_s, 1),
+        # The wall time of the run that last computed a stage: a rerun that finds every point
+        # current keeps the previous run's (its own is run_wall_s), so that a timing survives it.
+        "wall_s": round(wall_s if any(o.computed for o in outcomes) else _previous_wall_s(folder, wall_s), 1),
+        "run_wall_s": round(wall_s, 1),
         "points": {o.point.name: {"seed": o.point.seed, "values": o.point.values,
                                   "status": "failed" if o.failed else "complete",
                                   **({"failed_stage": o.failed[0], "error": o.failed[1]} if o.failed else {}),
@@ -122,6 +125,16 @@ def write_results(sweep: Sweep, outcomes: list[Outcome], wall_s: float) -> list[
     yaml_path = folder / "sweep.yaml"
     atomic_write_bytes(yaml_path, yaml.dump(summary, Dumper=_PlainDumper, sort_keys=False).encode())
     return [csv_path, yaml_path, *_figures(sweep, summary["over_seeds"], folder)]
+
+
+def _previous_wall_s(folder: Path, otherwise: float) -> float:
+    """``wall_s`` of the sweep.yaml already in ``folder``, or ``otherwise``."""
+    try:
+        previous = yaml.safe_load((folder / "sweep.yaml").read_text()) or {}
+    except (OSError, yaml.YAMLError):
+        return otherwise
+    value = previous.get("wall_s") if isinstance(previous, dict) else None
+    return float(value) if isinstance(value, (int, float)) else otherwise
 
 
 class _PlainDumper(yaml.SafeDumper):

@@ -128,6 +128,9 @@ def test_a_sweep_shares_upstream_work_resumes_and_reruns_only_what_is_missing(tm
     assert main(["sweep", str(path), "--jobs", "2"]) == 0
     assert "0 stage runs, 0 shared, 8 already current" in capsys.readouterr().out
     assert {p: p.stat().st_mtime_ns for p in folder.glob("*/*.npz")} == stamps
+    # ... and keeps the wall time of the run that computed them (its own is run_wall_s).
+    again = yaml.safe_load((folder / "sweep.yaml").read_text())
+    assert again["wall_s"] == summary["wall_s"] and again["run_wall_s"] <= summary["wall_s"]
     (folder / "fresh_poses-30_seed-1" / "reach_model.npz").unlink()
     assert main(["sweep", str(path)]) == 0
     assert "1 stage runs, 0 shared, 7 already current" in capsys.readouterr().out
