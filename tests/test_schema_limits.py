@@ -35,7 +35,7 @@ DEEP = 900  # inside libyaml's depth limit (1000), beyond what a repr or PyYAML'
 
 @pytest.mark.parametrize(("args", "said"), [
     # a mapping nested deep where a number belongs, from --set (PyYAML's parser) and from a file
-    (["--set", "babble.samples=" + "{a: " * DEEP + "1" + "}" * DEEP],
+    (["--set", "babble.samples=" + "{a: " * 5000 + "1" + "}" * 5000],  # beyond any parser's recursion
      "the value is nested too deeply; give a number, a string or a flat list"),
     (["--config", "deep_value.yaml"], "babble.samples must be int, got a mapping "),
     # ... and where a section belongs

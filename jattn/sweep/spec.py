@@ -147,9 +147,8 @@ def load_sweep(path: Path | None, config: Path | None, seeds: tuple[int, ...] | 
 
 def build_sweep(spec: dict[str, Any], base: Path, where: str, source: str, seeds: tuple[int, ...] | None = None,
                 overrides: list[str] | None = None, name: str | None = None) -> Sweep:
-    """The sweep a mapping of sweep keys (``config:`` aside: ``base``) describes, every point's
-    config checked; each mistake one line that begins with ``where``. ``jattn calibrate`` makes
-    its design points' sweeps here."""
+    """The sweep a mapping of sweep keys describes (``config:`` aside: ``base``), every point's config
+    checked, each mistake one line beginning with ``where`` (``jattn calibrate``'s designs too)."""
     design = spec.get("design", "grid")
     if design not in DESIGNS:
         raise InputError(f"{where}: design must be one of {', '.join(DESIGNS)}, not {design!r}")
@@ -372,8 +371,7 @@ def _metrics(values: Any, stages: tuple[str, ...], where: str, axes: bool) -> tu
         chosen = tuple(name for name in DEFAULT_METRICS if name.partition(".")[0] in written)
         if not chosen and axes:  # axes to summarise and plot, and nothing to summarise: say so now
             raise InputError(f"{where}: metrics: the stages ({', '.join(stages)}) write none of the default "
-                             f"metrics (the evaluation's accuracies); list the ones to report, e.g. "
-                             f"metrics: [{written[0] if written else 'babble'}.<metric>]")
+                             "metrics (the evaluation's accuracies); list <artifact>.<metric> to report")
         return chosen
     for name in _strings(values, where, "metrics"):
         artifact, dot, key = name.partition(".")

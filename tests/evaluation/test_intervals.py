@@ -62,7 +62,7 @@ def test_a_share_interval_stays_in_0_1_where_the_t_interval_leaves_it():
     _, t_low, t_high = t_interval(values)
     assert t_high[0] > 1 and t_low[1] < 0
     mean, low, high = share_interval(values)
-    assert np.all((0 < low) & (low < high) & (high < 1))
+    assert np.all((low > 0) & (low < high) & (high < 1))
     assert np.array_equal(mean, values.mean(axis=0))  # the mean is the shares' own
     assert np.all((low <= mean) & (mean <= high))
 
