@@ -150,16 +150,17 @@ def simulated_implausibility(summaries: tuple[Summary, ...], means: np.ndarray, 
     return np.abs(paper - means) / np.sqrt(paper_var + run_var * (1 + 1 / seeds))
 
 
-def fitted_point(calibration: Calibration, found: dict[str, Any]) -> tuple[int, np.ndarray]:
+def fitted_point(calibration: Calibration, found: dict[str, Any]) -> tuple[int, np.ndarray, np.ndarray]:
     """The design point whose own runs are least implausible (the largest of its targets'
-    implausibilities the smallest), and every point's implausibilities (targets, then held out)."""
+    implausibilities the smallest), every point's implausibilities and its runs' means (per
+    summary: targets, then held out)."""
     means = simulated(calibration, found["runs"], len(found["labels"]))
     run_var = np.array([e.run_var for e in found["emulators"]])
     summaries = (*calibration.targets, *calibration.held_out)
     each = simulated_implausibility(summaries, means, run_var, len(calibration.seeds))
     worst = np.where(np.isnan(each[:, :len(calibration.targets)]).any(axis=1), np.inf,
                      np.nanmax(each[:, :len(calibration.targets)], axis=1))
-    return int(np.argmin(worst)), each
+    return int(np.argmin(worst)), each, means
 
 
 def settings_text(calibration: Calibration, found: dict[str, Any], point: int) -> list[str]:

@@ -13,7 +13,7 @@ import numpy as np
 import yaml
 
 from jattn.artifacts.kinds import CALIBRATION
-from jattn.artifacts.store import atomic_write_bytes, write_artifact
+from jattn.artifacts.store import atomic_write_bytes, read_header, write_artifact
 from jattn.calibration.history import (
     NROY_KEPT,
     SHOWN_WORLDS,
@@ -32,7 +32,7 @@ def write(calibration: Calibration, found: dict[str, Any], run_dir: Path) -> lis
     """The artifact, its figure, the fitted config and the worlds' sweep file; their paths."""
     from jattn.figures.calibration import draw
 
-    fitted, each = fitted_point(calibration, found)
+    fitted, each, means = fitted_point(calibration, found)
     passed = found["passed"]
     shown = _drawn(passed, SHOWN_WORLDS)
     arrays = {
@@ -45,7 +45,7 @@ def write(calibration: Calibration, found: dict[str, Any], run_dir: Path) -> lis
         "not_ruled_out_unit": passed[:NROY_KEPT], "fitted_unit": found["unit"][fitted],
         "drawn_unit": shown,
     }
-    metrics = _metrics(calibration, found, fitted, each)
+    metrics = _metrics(calibration, found, fitted, each, means)
     metrics["drawn_worlds"] = [values_of(calibration, row) for row in shown]
     path = write_artifact(run_dir, CALIBRATION.name, arrays, schema=CALIBRATION.schema, seed=0,
                           config=_described(calibration), metrics=metrics, wall_s=found["wall_s"])
@@ -61,11 +61,9 @@ def write(calibration: Calibration, found: dict[str, Any], run_dir: Path) -> lis
     return paths
 
 
-def _metrics(calibration: Calibration, found: dict[str, Any], fitted: int, each: np.ndarray) -> dict[str, Any]:
-    from jattn.calibration.history import simulated
-
+def _metrics(calibration: Calibration, found: dict[str, Any], fitted: int, each: np.ndarray,
+             means: np.ndarray) -> dict[str, Any]:
     runs, emulators, passed = found["runs"], found["emulators"], found["passed"]
-    means = simulated(calibration, runs, len(found["labels"]))
     summaries = (*calibration.targets, *calibration.held_out)
     fitted_unit = found["unit"][fitted]
     by_summary = {}
@@ -154,12 +152,11 @@ def _compute(calibration: Calibration, found: dict[str, Any]) -> tuple[dict[str,
         kind = KINDS[stage(command).kind.name]
         for label in found["labels"]:
             for seed in calibration.seeds:
-                path = run_folder(f"{calibration.name}/{WORLD_AXIS}-{label}_seed-{seed}") / f"{kind.name}.yaml"
-                try:
-                    header = yaml.safe_load(path.read_text())
-                    inode = path.stat().st_ino
-                except (OSError, yaml.YAMLError):
+                folder = run_folder(f"{calibration.name}/{WORLD_AXIS}-{label}_seed-{seed}")
+                header = read_header(folder, kind.name)
+                if header is None:
                     continue
+                inode = (folder / f"{kind.name}.npz").stat().st_ino
                 if (command, inode) in seen:
                     continue
                 seen.add((command, inode))

@@ -198,7 +198,7 @@ def _figures(sweep: Sweep, summaries: dict[str, Any], folder: Path) -> list[Path
                 panel.set_xticks(x, labels, fontsize=7)
             panel.set_xlabel(axis, fontsize=8)
             panel.set_title(key, fontsize=8)
-            if "accuracy" in key or "success_rate" in key:  # accuracies on their whole scale
+            if is_share(metric):  # accuracies and rates on their whole scale
                 panel.set_ylim(0, 1)
         figure.suptitle(f"sweep {sweep.name}: mean and 95% interval over seeds", fontsize=9)
         paths.append(save(figure, folder / "figures" / f"{axis}.png"))
